@@ -228,8 +228,16 @@ def test_increment_log_recovers_q(tmp_path):
         lo, hi = fit.coefficients[name].interval(THREE_SIGMA)
         assert lo <= truth[name] <= hi, (name, lo, truth[name], hi)
     document = yaml.safe_load(_cli_yaml(tmp_path, path, "--rate", "100", "--kind", "increment"))
-    q_entry = next(o for o in document["other"] if o["name"].startswith("angle quantisation"))
+    q_entry = document["sensors"]["gyro"]["quantization"]
     assert q_entry["unit"] == "arcsec" and q_entry["value"] == pytest.approx(2.0, rel=0.01)
+    assert q_entry["kind"] == "allan_q" and q_entry["statistic"] == "fitted"
+    lo, hi = q_entry["fit"]["interval"]
+    assert lo <= q_entry["value"] <= hi
+    # The pulse value the model uses: a uniform rounding over one pulse μ has variance μ²/12,
+    # and IEEE 952's Q² is that variance, so μ = √12·Q.
+    sheet = load_datasheet(document, file="increments.yaml")
+    pulse = sheet.values["gyro.quantization"]
+    assert pulse.term_si == pytest.approx(math.sqrt(12) * q_entry["value"] * DEG / 3600, rel=1e-12)
 
 
 def test_increments_and_rates_give_the_same_adev():
@@ -271,6 +279,14 @@ def test_datasheet_round_trip(main_cli, main_analysis):
         assert got.term_si == pytest.approx(value, rel=1e-3), term  # 4 significant figures
         assert got.level == 1.0
         assert "statistic: fitted" in got.assumption and "68.3 % interval" in got.as_published
+        assert got.statistic == "fitted"
+        # the fit block: the 1σ interval in the value's unit, the τ range and the record
+        lo, hi = got.fit.interval
+        assert lo < got.value < hi
+        assert got.fit.confidence == pytest.approx(math.erf(1 / math.sqrt(2)), abs=1e-4)
+        assert got.fit.record_s == pytest.approx(N_SAMPLES / FS, rel=1e-3)
+        assert got.fit.tau_range_s[0] >= 1 / FS and got.fit.tau_range_s[1] <= N_SAMPLES / FS / 4
+        assert got.fit.samples == N_SAMPLES and got.fit.log == "gyro.npy"
     assert ds.values["gyro.random_walk"].kind == "angle_random_walk"
     assert ds.values["gyro.in_run_bias"].kind == "ieee_b"
     assert ds.values["gyro.in_run_bias"].unit == "deg/h"
@@ -284,6 +300,23 @@ def test_html_page_and_png(main_cli):
     assert "Spec mask" in page and "random walk" in page
     assert main_cli["png"].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert not list(main_cli["yaml"].parent.glob(".*.tmp"))
+
+
+def test_mask_includes_the_rate_random_walk_tolerance(tmp_path):
+    """A spec that states K gets a mask with the K√(τ/3) asymptote at its tolerance."""
+    spec_yaml = yaml.safe_load((ROOT / "specs" / "balanced.yaml").read_text(encoding="utf-8"))
+    spec_yaml["sensors"]["gyro"]["rate_random_walk"] = "0.001 deg/h/sqrt(h)"
+    path = tmp_path / "with-rrw.yaml"
+    path.write_text(yaml.safe_dump(spec_yaml), encoding="utf-8")
+    spec = load_spec(path)
+    tolerances = {t.id: t.tolerance_si for t in compute_allocation(spec).terms}
+    mask = allan_mask(spec)
+    level = spec.requirement.sigma
+    assert mask.values["K"] == pytest.approx(tolerances["gyro.rate_random_walk"] / level)
+    # at long τ only K's asymptote is left: σ(τ)/√(τ/3) → K
+    tau = np.array([1e9])
+    assert mask.adev(tau)[0] / math.sqrt(tau[0] / 3) == pytest.approx(mask.values["K"], rel=1e-3)
+    assert not any("rate_random_walk" in r for r in mask.remarks)
 
 
 def test_mask_is_the_allocated_tolerances():
@@ -445,3 +478,17 @@ def test_output_onto_the_log_is_refused(tmp_path, capsys):
     assert main(["allan", str(log), "--rate", "10", "-o", str(log)]) == 2
     assert "LOG" in one_line(capsys)
     assert log.read_text() == before
+
+
+def test_compare_prints_the_fit_provenance(main_cli, capsys):
+    """The comparison of a fitted sheet says what the numbers are: fitted, with interval and τ."""
+    rc = main(["compare", str(ROOT / "specs" / "balanced.yaml"), str(main_cli["yaml"]),
+               "--format", "md"])
+    page = capsys.readouterr().out
+    assert rc in (0, 1)
+    ds = load_datasheet(main_cli["yaml"])
+    n = ds.values["gyro.random_walk"]
+    lo, hi = n.fit.interval
+    assert (f"gyro.random_walk: fitted to a measured Allan deviation: 68.3% interval "
+            f"{lo:.4g}–{hi:.4g} deg/sqrt(h)") in page
+    assert "gyro.random_walk: as stated: statistic fitted." in page

@@ -38,7 +38,9 @@ def sheet_with(tmp_path, **value):
     ("fitted", 1.0),
 ])
 def test_statistic_sets_the_level(tmp_path, statistic, one_sigma):
-    value = load_datasheet(sheet_with(tmp_path, statistic=statistic)).values["gyro.bias_repeatability"]
+    extra = {"fit": FIT} if statistic == "fitted" else {}
+    value = load_datasheet(sheet_with(tmp_path, statistic=statistic, **extra)
+                           ).values["gyro.bias_repeatability"]
     assert value.at_level(1.0) == pytest.approx(one_sigma * DEG_H, rel=1e-12)
     assert value.statistic == statistic
 
@@ -52,8 +54,29 @@ def test_per_axis_values_use_the_worst_axis_and_say_so(tmp_path):
     assert (value.evidence, value.condition) == ("production-tested", "full temperature range")
 
 
+FIT = {"interval": [0.9, 1.2], "confidence": 0.683, "tau_range": ["0.1 s", "20 min"],
+       "record": "3 h", "samples": 1080000, "log": "gyro.csv"}
+
+
+def test_fit_provenance_is_kept_in_seconds(tmp_path):
+    value = load_datasheet(sheet_with(tmp_path, statistic="fitted", fit=FIT)
+                           ).values["gyro.bias_repeatability"]
+    assert value.fit.interval == (0.9, 1.2) and value.fit.confidence == 0.683
+    assert value.fit.tau_range_s == (0.1, 1200.0) and value.fit.record_s == 10800.0
+    assert value.fit.samples == 1080000 and value.fit.log == "gyro.csv"
+    assert "68.3% interval 0.9–1.2 deg/h" in value.fit.describe("deg/h")
+
+
 @pytest.mark.parametrize(("change", "fragment"), [
     ({"statistic": "median"}, "statistic"),
+    ({"statistic": "fitted"}, "fit: a fitted value needs its provenance"),
+    ({"statistic": "1sigma", "fit": FIT}, "fit: 'fit' describes a fitted value"),
+    ({"statistic": "fitted", "fit": {**FIT, "interval": [1.1, 1.2]}}, "fit.interval: expected low"),
+    ({"statistic": "fitted", "fit": {**FIT, "tau_range": ["10 s", "1 s"]}}, "fit.tau_range"),
+    ({"statistic": "fitted", "fit": {**FIT, "tau_range": ["1 m", "10 s"]}}, "fit.tau_range"),
+    ({"statistic": "fitted", "fit": {**FIT, "record": "10 min"}}, "fit.record: the record"),
+    ({"statistic": "fitted", "fit": {**FIT, "confidence": 68.3}}, "fit.confidence"),
+    ({"statistic": "fitted", "fit": {k: v for k, v in FIT.items() if k != "record"}}, "record"),
     ({"statistic": "1sigma", "sigma": 1}, "either sigma or statistic"),
     ({"evidence": "hearsay"}, "evidence"),
     ({"value": {"x": -1, "y": 1, "z": 1}}, "value"),

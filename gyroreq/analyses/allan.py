@@ -37,9 +37,10 @@ The fit, step by step (docs of each function below):
   fitted curve is at or above the measured ADEV at every fitted τ.
 
 The datasheet written from it (:func:`datasheet_document`) is in this repository's
-datasheet format, validated by :func:`gyroreq.inputs.datasheet.load_datasheet`; the fit's
-provenance that the format has no key for (statistic, interval, τ range, record length)
-is in each value's ``as_published`` and ``assumption`` text and in ``notes``.
+datasheet format, validated by :func:`gyroreq.inputs.datasheet.load_datasheet`: each value
+has ``statistic: fitted`` and a ``fit`` block (68.3 % interval, τ range, record length,
+samples, log); Q enters the pulse-value term as ``kind: allan_q`` (μ = √12·Q, an assumption
+stated with it); the method and the axes are in ``notes``.
 """
 
 from __future__ import annotations
@@ -151,7 +152,8 @@ class Sensor:
 SENSORS: dict[str, Sensor] = {
     "gyro": Sensor(
         "gyro", "gyro", "[angle] / [time]", "[angle]", "deg/s", "deg", "deg/h", {
-            "Q": Quantity("Q", None, "angle quantisation noise Q", "arcsec", "[angle]"),
+            "Q": Quantity("Q", "gyro.quantization", "angle quantisation noise Q", "arcsec",
+                          "[angle]", kind="allan_q"),
             "N": Quantity("N", "gyro.random_walk", "angle random walk N", "deg/sqrt(h)",
                           "[angle] / [time] ** 0.5", kind="angle_random_walk"),
             "B": Quantity("B", "gyro.in_run_bias", "bias instability B", "deg/h",
@@ -162,7 +164,8 @@ SENSORS: dict[str, Sensor] = {
     "accel": Sensor(
         "accel", "accelerometer", "[length] / [time] ** 2", "[length] / [time]", "m/s^2", "m/s",
         "ug", {
-            "Q": Quantity("Q", None, "velocity quantisation noise Q", "m/s", "[length] / [time]"),
+            "Q": Quantity("Q", "accel.quantization", "velocity quantisation noise Q", "m/s",
+                          "[length] / [time]", kind="allan_q"),
             "N": Quantity("N", "accel.velocity_random_walk", "velocity random walk N",
                           "m/s/sqrt(h)", "[length] / [time] ** 1.5"),
             "B": Quantity("B", "accel.in_run_bias", "bias instability B", "ug",
@@ -1002,19 +1005,17 @@ def datasheet_document(analysis: AllanAnalysis, meta: DatasheetMeta | None = Non
                                              f"the interval is the information)")
         assumption = (f"statistic: fitted (IEEE 952 Annex C, weighted NNLS); 68.3 % interval from "
                       f"the fit's covariance; {_provenance(analysis, fit)}{derate}{weak}")
-        if name == "Q":
-            pulse = math.sqrt(12.0) * value
-            other.append({"name": q.name, "as_published": published, "value": _g(value),
-                          "unit": q.unit,
-                          "note": (f"{assumption}. If the output is a pulse count, its pulse value "
-                                   f"would be sqrt(12) Q = {_fmt(pulse)} {q.unit}; not entered as "
-                                   f"{family.group}.quantization (the model's pulse value, not Q)")})
-            continue
-        entry: dict[str, Any] = {"value": _g(value), "unit": q.unit, "sigma": 1}
+        entry: dict[str, Any] = {"value": _g(value), "unit": q.unit, "statistic": "fitted"}
         if q.kind:
             entry["kind"] = q.kind
         entry["as_published"] = published
         entry["assumption"] = assumption
+        entry["fit"] = {"interval": [_g(min(lo, value)), _g(max(hi, value))],
+                        "confidence": _g(ONE_SIGMA),
+                        "tau_range": [f"{t:.6g} s" for t in fit.tau_range],
+                        "record": f"{analysis.record_s:.6g} s",
+                        "samples": log.n_samples, "log": Path(log.file).name,
+                        "method": "IEEE Std 952-1997 Annex C, weighted NNLS (gyroreq allan)"}
         if q.term is None:
             other.append({"name": q.name, "as_published": published, "value": _g(value),
                           "unit": q.unit, "note": f"{assumption}; no such term in the model"})

@@ -18,6 +18,10 @@ converted *to*:
     Assumption: T lies on the flat floor of the Allan curve, where the bias wanders
     by about B (a flicker process's Allan deviation there is 0.6643·B); a much shorter
     or longer T than the floor's τ makes this optimistic or pessimistic.
+``*.quantization``
+    μ, q: the weight of one output pulse (docs/model.md, "Quantisation"). An Allan plot's
+    quantisation-noise coefficient Q (σ = √3·Q/τ) is not μ: for a pulse counter whose
+    rounding error is uniform over one pulse, Q = μ/√12, so μ = √12·Q (kind ``allan_q``).
 ``gyro.random_walk``
     N, the angle-random-walk coefficient (rad/√s), numerically equal to the
     *two-sided* white rate-noise density in rad/s/√Hz (docs/model.md, "Units").
@@ -30,6 +34,9 @@ from dataclasses import dataclass
 
 ALLAN_FLICKER_FACTOR = math.sqrt(2.0 * math.log(2.0) / math.pi)
 """0.6643: the Allan deviation floor of flicker (bias-instability) noise is 0.6643·B."""
+
+ALLAN_Q_TO_PULSE = math.sqrt(12.0)
+"""3.464: a pulse of weight μ rounds uniformly over ±μ/2, variance μ²/12, so Q = μ/√12."""
 
 ONE_SIDED_TO_TWO_SIDED = 1.0 / math.sqrt(2.0)
 """A one-sided amplitude density (spectrum analyser) is √2 × the two-sided one."""
@@ -74,18 +81,32 @@ _NOISE = (
                "one-sided rate-noise density (a spectrum analyser's): × 1/√2 to N"),
 )
 
+_QUANTIZATION = (
+    Convention("pulse_value", 1.0,
+               "the weight of one output pulse (angle or velocity increment): the model's "
+               "term itself"),
+    Convention("allan_q", ALLAN_Q_TO_PULSE,
+               "the Allan quantisation-noise coefficient Q (σ = √3·Q/τ, IEEE Std 952 Annex C) "
+               "of a pulse output: μ = √12·Q = 3.464 Q (assumes the noise is the pulse "
+               "rounding, uniform over one pulse)"),
+)
+
 CONVENTIONS: dict[str, dict[str, Convention]] = {
     "gyro.bias_repeatability": {c.kind: c for c in _BIAS_REPEATABILITY},
     "accel.bias_repeatability": {c.kind: c for c in _BIAS_REPEATABILITY},
     "gyro.in_run_bias": {c.kind: c for c in _IN_RUN},
     "accel.in_run_bias": {c.kind: c for c in _IN_RUN},
     "gyro.random_walk": {c.kind: c for c in _NOISE},
+    "gyro.quantization": {c.kind: c for c in _QUANTIZATION},
+    "accel.quantization": {c.kind: c for c in _QUANTIZATION},
 }
 """Per term id: the datasheet kinds it may be given as. Terms not listed take no kind."""
 
 DEFAULT_KIND: dict[str, str] = {
     "gyro.bias_repeatability": "repeatability",
     "accel.bias_repeatability": "repeatability",
+    "gyro.quantization": "pulse_value",
+    "accel.quantization": "pulse_value",
 }
 """The kind assumed when none is given; terms with a table but no default require one."""
 

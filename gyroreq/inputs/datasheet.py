@@ -82,6 +82,31 @@ class Source:
 
 
 @dataclass(frozen=True)
+class FitProvenance:
+    """Where a fitted value (``statistic: fitted``) comes from: its interval, τ range, record."""
+
+    interval: tuple[float, float]
+    """Low and high of the fitted value, in the value's unit (not SI)."""
+    confidence: float
+    tau_range_s: tuple[float, float]
+    record_s: float
+    samples: int | None = None
+    log: str | None = None
+    method: str | None = None
+
+    def describe(self, unit: str) -> str:
+        lo, hi = self.interval
+        text = (f"fitted to a measured Allan deviation: {self.confidence:.1%} interval "
+                f"{lo:.4g}–{hi:.4g} {unit}, τ {self.tau_range_s[0]:.4g}–{self.tau_range_s[1]:.4g} s, "
+                f"record {self.record_s:.4g} s")
+        if self.samples is not None:
+            text += f" ({self.samples} samples)"
+        if self.log is not None:
+            text += f", log {self.log}"
+        return text
+
+
+@dataclass(frozen=True)
 class DatasheetValue:
     """One published term, as published and converted.
 
@@ -109,6 +134,7 @@ class DatasheetValue:
     statistic: str | None = None
     evidence: str | None = None
     condition: str | None = None
+    fit: FitProvenance | None = None
 
     def at_level(self, sigma: float) -> float:
         """The model's term in SI at statistical level ``sigma`` (1, 2 or 3)."""
@@ -270,7 +296,41 @@ def _value(term_id: str, raw: dict[str, Any], sigma_map: dict[str, Sigma],
         as_published=raw["as_published"], sigma=sigma, level=level, kind=kind, factor=factor,
         value_si=converted.value_si, term_si=converted.value_si * factor,
         assumption=assumption, tau_s=tau, band_hz=band, line=ctx.line(dotted),
-        statistic=raw.get("statistic"), evidence=raw.get("evidence"), condition=raw.get("condition"))
+        statistic=raw.get("statistic"), evidence=raw.get("evidence"), condition=raw.get("condition"),
+        fit=_fit(raw, converted.value, dotted, ctx))
+
+
+def _fit(raw: dict[str, Any], value: float, dotted: str, ctx: ErrorContext) -> FitProvenance | None:
+    """The ``fit`` provenance, which a fitted value must carry and no other value may."""
+    fitted = raw.get("statistic") == "fitted"
+    if "fit" not in raw:
+        if fitted:
+            raise ctx.error("a fitted value needs its provenance: fit: {interval: [low, high], "
+                            "confidence: 0.683, tau_range: ['0.1 s', '1000 s'], record: '3 h'}",
+                            f"{dotted}.fit")
+        return None
+    if not fitted:
+        raise ctx.error("'fit' describes a fitted value: give statistic: fitted with it",
+                        f"{dotted}.fit")
+    fit = raw["fit"]
+    lo, hi = (float(v) for v in fit["interval"])
+    if not lo <= value <= hi:
+        raise ctx.error(f"expected low <= value <= high, got [{lo:g}, {hi:g}] for the value "
+                        f"{value:g}", f"{dotted}.fit.interval")
+    taus = tuple(_seconds(t, f"{dotted}.fit.tau_range", ctx) for t in fit["tau_range"])
+    if not 0 < taus[0] < taus[1]:
+        raise ctx.error("expected 0 < shortest < longest averaging time", f"{dotted}.fit.tau_range")
+    record = _seconds(fit["record"], f"{dotted}.fit.record", ctx)
+    if record < taus[1]:
+        raise ctx.error(f"the record ({record:g} s) is shorter than the longest averaging time "
+                        f"({taus[1]:g} s)", f"{dotted}.fit.record")
+    return FitProvenance(interval=(lo, hi), confidence=float(fit["confidence"]),
+                         tau_range_s=(taus[0], taus[1]), record_s=record,
+                         samples=fit.get("samples"), log=fit.get("log"), method=fit.get("method"))
+
+
+def _seconds(text: Any, dotted: str, ctx: ErrorContext) -> float:
+    return convert_quantity(text, "[time]", field=dotted, example="100 s").value_si
 
 
 def _extra_time(raw: dict[str, Any], key: str, conv: Convention | None, dotted: str,

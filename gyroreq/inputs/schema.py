@@ -369,6 +369,22 @@ def _datasheet_value(term: Term) -> dict[str, Any]:
                                      "a measured Allan deviation: 1σ)"},
         "evidence": {"enum": list(EVIDENCE)},
         "condition": {"type": "string", "description": "e.g. '25 °C' or 'full temperature range'"},
+        "fit": _object({
+            "interval": {"type": "array", "items": {"type": "number", "minimum": 0},
+                         "minItems": 2, "maxItems": 2,
+                         "description": "[low, high] of the fitted value, in the value's unit"},
+            "confidence": {"type": "number", "exclusiveMinimum": 0, "exclusiveMaximum": 1,
+                           "description": "the interval's two-sided probability, e.g. 0.683"},
+            "tau_range": {"type": "array", "items": {"type": "string"}, "minItems": 2,
+                          "maxItems": 2, "description": "fitted averaging times, e.g. "
+                                                        "['0.01 s', '2000 s']"},
+            "record": {"type": "string", "description": "record length, e.g. '2.8 h'"},
+            "samples": {"type": "integer", "minimum": 1},
+            "log": {"type": "string", "minLength": 1, "description": "the log fitted"},
+            "method": {"type": "string"},
+        }, required=["interval", "confidence", "tau_range", "record"],
+            description="provenance of a value fitted to a measured Allan deviation "
+                        "(statistic: fitted; required there)"),
         "unit": {"type": "string", "minLength": 1},
         "sigma": {"enum": list(LEVELS), "default": 1,
                   "description": "1, 2, 3 (sigma), 'bound' (uniform ±a), or 'max', 'typ', "

@@ -231,6 +231,13 @@ def _conversion_remarks(v: DatasheetValue, level: str, sigma: float) -> list[str
     if v.band_hz is not None:
         out.append(f"{v.term_id}: a density measured in {v.band_hz[0]:g}–{v.band_hz[1]:g} Hz, "
                    f"taken as white noise; it is not the Allan random-walk coefficient.")
+    stated = [f"statistic {v.statistic}" if v.statistic else "",
+              f"evidence {v.evidence}" if v.evidence else "",
+              f"condition {v.condition}" if v.condition else ""]
+    if any(stated):
+        out.append(f"{v.term_id}: as stated: {', '.join(x for x in stated if x)}.")
+    if v.fit is not None:
+        out.append(f"{v.term_id}: {v.fit.describe(v.unit)}.")
     if v.assumption:
         out.append(f"{v.term_id}: assumption: {v.assumption.strip().rstrip('.')}.")
     return out
