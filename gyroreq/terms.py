@@ -25,10 +25,14 @@ class Term:
     (by the model's ``quantization`` rule). ``core`` marks the paper's 11 primary
     errors; the others are optional and appear in a budget or an allocation only
     where a spec or datasheet gives them.
+
+    ``time`` is the term's time law: how it varies over the dwells of a procedure and
+    averages over each (:data:`gyroreq.model.procedure.TIME_LAWS`; one dwell of T gives
+    the familiar factors 1, w, 1/T, 1/√T, √(T/3)).
     """
 
     id: str
-    group: str  # "gyro" | "accel"
+    group: str  # "gyro" | "accel" | "indexing" (the turntable of a procedure)
     name: str
     symbol: str
     dimension: str
@@ -36,37 +40,44 @@ class Term:
     display_unit: str
     nature: str = "systematic"
     core: bool = True
+    time: str = "constant"
 
 
 TERMS: tuple[Term, ...] = (
     Term("gyro.bias_repeatability", "gyro", "run-to-run bias", "Δω",
          "[angle] / [time]", "rad/s", "deg/h"),
     Term("gyro.in_run_bias", "gyro", "in-run bias", "δω",
-         "[angle] / [time]", "rad/s", "deg/h"),
+         "[angle] / [time]", "rad/s", "deg/h", time="in_run"),
     Term("gyro.scale_factor", "gyro", "scale-factor error", "Δμ",
          "", "1", "ppm"),
     Term("gyro.misalignment", "gyro", "axis non-orthogonality", "α",
          "[angle]", "rad", "arcsec"),
     Term("gyro.quantization", "gyro", "pulse value", "μ",
-         "[angle]", "rad", "arcsec", nature="quantization"),
+         "[angle]", "rad", "arcsec", nature="quantization", time="pulse"),
     Term("gyro.random_walk", "gyro", "random-walk coefficient", "R",
-         "[angle] / [time] ** 0.5", "rad/s**0.5", "deg/h**0.5", nature="random"),
+         "[angle] / [time] ** 0.5", "rad/s**0.5", "deg/h**0.5", nature="random", time="white"),
     Term("gyro.g_sensitivity", "gyro", "g-dependent bias", "k_g",
          "[angle] * [time] / [length]", "rad*s/m", "deg/h/g", core=False),
     Term("gyro.rate_random_walk", "gyro", "rate random walk", "K",
-         "[angle] / [time] ** 1.5", "rad/s**1.5", "deg/h/sqrt(h)", nature="random", core=False),
+         "[angle] / [time] ** 1.5", "rad/s**1.5", "deg/h/sqrt(h)", nature="random", core=False,
+         time="walk"),
     Term("accel.bias_repeatability", "accel", "run-to-run bias", "Δτ",
          "[length] / [time] ** 2", "m/s**2", "m/s^2"),
     Term("accel.in_run_bias", "accel", "in-run bias", "δτ",
-         "[length] / [time] ** 2", "m/s**2", "m/s^2"),
+         "[length] / [time] ** 2", "m/s**2", "m/s^2", time="in_run"),
     Term("accel.scale_factor", "accel", "scale-factor error", "Δq",
          "", "1", "ppm"),
     Term("accel.misalignment", "accel", "axis non-orthogonality", "α",
          "[angle]", "rad", "arcsec"),
     Term("accel.quantization", "accel", "pulse value", "q",
-         "[length] / [time]", "m/s", "m/s", nature="quantization"),
+         "[length] / [time]", "m/s", "m/s", nature="quantization", time="pulse"),
     Term("accel.velocity_random_walk", "accel", "velocity random walk", "VRW",
-         "[length] / [time] ** 1.5", "m/s**1.5", "m/s/sqrt(h)", nature="random", core=False),
+         "[length] / [time] ** 1.5", "m/s**1.5", "m/s/sqrt(h)", nature="random", core=False,
+         time="white"),
+    Term("indexing.angle_error", "indexing", "indexing angle error", "ε",
+         "[angle]", "rad", "arcsec", nature="random", core=False, time="stop"),
+    Term("indexing.repeatability", "indexing", "bias change across a turn", "Δω_t",
+         "[angle] / [time]", "rad/s", "deg/h", core=False, time="turn"),
 )
 
 TERM_IDS: tuple[str, ...] = tuple(t.id for t in TERMS)

@@ -105,7 +105,8 @@ def finite_difference_sensitivities(op, options, cases, algorithm):
                 vals.append(alg.wrap_angle(estimated_azimuth(op, cases, rr, ff, algorithm) - a_true))
             coefs.append((vals[0] - vals[1]) / (2 * h))
         worst[term] = float(np.max(combine(term, np.stack(coefs, -1), options)))
-    return np.array([worst[t] for t in TERM_IDS])
+    # one position: no turn, so the indexing terms have no effect
+    return np.array([0.0 if t.startswith("indexing.") else worst[t] for t in TERM_IDS])
 
 
 HEADINGS_THREE_AXIS = [None, 0.0, 20.0, 44.0, 46.0, 80.0, 100.0, 150.0, -30.0, -120.0]
@@ -225,7 +226,8 @@ def test_strict_is_zero_to_fourteen_percent_above_paper():
                                                                  algorithm="arcsin-arccos"))
     core = [TERM_IDS.index(t) for t in TERM_IDS if t not in (
         "gyro.g_sensitivity", "gyro.rate_random_walk", "accel.velocity_random_walk",
-        "gyro.misalignment", "accel.misalignment")]  # the complete skew sets exceed the paper's forms
+        "gyro.misalignment", "accel.misalignment")  # the complete skew sets exceed the paper's forms
+        and not t.startswith("indexing.")]  # one position: no turn
     ratio = strict_s[core] / paper[core]
     assert np.all(ratio >= 0.999) and np.all(ratio <= 1.14)
     i = [TERM_IDS[k] for k in core].index("gyro.bias_repeatability")

@@ -68,13 +68,15 @@ VALUES = {  # 1σ of each term, SI
     "accel.quantization": 1e-4,
     "accel.velocity_random_walk": 0.01 / 60,         # 0.01 m/s/√h
 }
-assert set(VALUES) == set(TERM_IDS)
-LEVELS = ErrorLevels(np.array([VALUES[t] for t in TERM_IDS]))
+INDEXING = {t for t in TERM_IDS if t.startswith("indexing.")}  # one position: no turn
+assert set(VALUES) == set(TERM_IDS) - INDEXING
+LEVELS = ErrorLevels(np.array([VALUES.get(t, 0.0) for t in TERM_IDS]))
 
 CONFIGS = [("three-axis", "atan2"), ("three-axis", "arcsin-arccos"), ("single-axis", "arcsin-arccos")]
 LAWS = ("ramp", "random_walk", "step")
 W_LAW = {"ramp": 0.5, "random_walk": 1 / math.sqrt(3), "step": 1.0}
-CASES = [(cfg, alg, tid, law) for cfg, alg in CONFIGS for tid in TERM_IDS
+ONE_POSITION_TERMS = [t for t in TERM_IDS if t not in INDEXING]
+CASES = [(cfg, alg, tid, law) for cfg, alg in CONFIGS for tid in ONE_POSITION_TERMS
          for law in (LAWS if tid.endswith(".in_run_bias") else ("ramp",))]
 
 
@@ -133,7 +135,8 @@ def test_expected_sigmas_uses_the_strict_model(configuration, algorithm, law):
     options = ModelOptions(algorithm=algorithm, in_run=law)
     got = expected_sigmas(op, LEVELS, T, fixed_end_phase=True, options=options)
     assert got.shape == (N_TERMS,)
-    want = [analytic_sigma(op, algorithm, tid, law, VALUES[tid]) for tid in TERM_IDS]
+    want = [analytic_sigma(op, algorithm, tid, law, VALUES[tid]) if tid in VALUES else 0.0
+            for tid in TERM_IDS]
     np.testing.assert_allclose(got, want, rtol=1e-9)
 
 

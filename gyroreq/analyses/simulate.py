@@ -873,12 +873,18 @@ def simulate_spec(spec: Spec, runs: int, seed: int, rate_hz: float | None = None
     try:
         if isinstance(runs, bool) or int(runs) != runs or runs < 1:
             raise SimulationInputError(f"expected a positive whole number of runs, got {runs!r}", "runs")
+        if spec.op.procedure.indexed:
+            raise SimulationInputError("the time-domain simulation models one position; a "
+                                       "multi-position procedure is budgeted by `gyroreq report`",
+                                       "alignment.positions")
         op = spec.op.with_(heading=simulated_heading(spec.op))
         if op.configuration == "single-axis":
             check_single_axis_heading(op.heading)  # type: ignore[arg-type]
         grid = TimeGrid.for_duration(op.alignment_time, rate_hz)
     except SimulationInputError as err:
-        raise InputError(str(err), file=spec.file, field=f"--{err.field}") from None
+        field = err.field if "." in err.field else f"--{err.field}"  # a spec field or an option
+        raise InputError(str(err), file=spec.file, field=field,
+                         line=spec.lines.get(field)) from None
     except ModelDomainError as err:
         raise InputError(str(err), file=spec.file, field=err.field,
                          line=spec.lines.get(err.field)) from None

@@ -14,6 +14,7 @@ from typing import Any
 from gyroreq.inputs.conventions import CONVENTIONS, LEVELS, NUMERIC_LEVELS, kind_required
 from gyroreq.inputs.units import describe_dimension
 from gyroreq.model.operating_point import ALGORITHMS, IN_RUN_WEIGHTS
+from gyroreq.model.procedure import NAMED_PROCEDURES
 from gyroreq.terms import TERMS, Term
 
 FORMAT_VERSION = 1
@@ -37,6 +38,7 @@ QUANTITY_FIELDS: dict[str, str] = {
     "alignment.time": "[time]",
     "alignment.max_tilt": "[angle]",
     "alignment.heading": "[angle]",
+    "alignment.index_time": "[time]",
     "requirement.azimuth": "[angle]",
     **{f"sensors.{term.id}": term.dimension for term in TERMS},
 }
@@ -166,6 +168,18 @@ def _alignment() -> dict[str, Any]:
         "algorithm": {"enum": list(ALGORITHMS),
                       "description": "the estimator: atan2 (default for three-axis strict) or the "
                                      "paper's arcsin-arccos (single-axis and form: paper)"},
+        "positions": {"anyOf": [
+            {"type": "integer", "description": "1, 2 (0, 180 deg) or 4 (0, 90, 180, 270 deg)"},
+            {"type": "string", "description": "a named procedure: " + ", ".join(NAMED_PROCEDURES)},
+            {"type": "array", "minItems": 1, "items": {"$ref": "#/$defs/quantity"},
+             "description": "the dwell angles in order, e.g. ['0 deg', '180 deg', '180 deg', "
+                            "'0 deg'] (also cancels a linear drift)"},
+        ], "default": 1, "description": "the multi-position procedure: dwells at angles about "
+                                        "the case z axis, total time alignment.time"},
+        "index_time": {**_quantity("alignment.index_time", default="0 s"),
+                       "description": "time per turn (not averaged), e.g. '10 s'"},
+        "index_axis": {"enum": ["z"], "default": "z",
+                       "description": "the axis turned about: the case z axis, near the vertical"},
     }, required=["time"])
 
 

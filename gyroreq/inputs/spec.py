@@ -24,6 +24,7 @@ from gyroreq.errors import InputError, join_field, show_value
 from gyroreq.inputs.schema import FORMAT_VERSION, QUANTITY_FIELDS, spec_schema
 from gyroreq.inputs.units import Converted, convert, describe_dimension, parse_fraction
 from gyroreq.inputs.yamlio import load_source
+from gyroreq.model.dwells import single_axis_mode
 from gyroreq.model.earth import NORMAL_GRAVITY_FORMULA, normal_gravity
 from gyroreq.model.operating_point import (
     READINGS,
@@ -33,6 +34,7 @@ from gyroreq.model.operating_point import (
     OperatingPoint,
     reduced_heading,
 )
+from gyroreq.model.procedure import NAMED_PROCEDURES, Procedure, named_procedure
 from gyroreq.terms import TERMS
 
 if TYPE_CHECKING:
@@ -472,10 +474,53 @@ def _operating_point(alignment: dict[str, Any], latitude: float, gravity: float,
                 f"{ctx.file or '<input>'}: alignment.heading: the sensing axis is "
                 f"{math.degrees(psi):.4g}° from East-West; the single-gyro error grows as 1/sin of "
                 "that distance from North-South and first order degrades (see the validity check)")
+    procedure = _procedure(alignment, time, configuration, ctx)
     return OperatingPoint(latitude=latitude, alignment_time=time, max_tilt=tilt,
                           heading=heading,
                           configuration=alignment.get("configuration", "three-axis"),
-                          gravity=gravity)
+                          gravity=gravity, procedure=procedure)
+
+
+def _procedure(alignment: dict[str, Any], total: float, configuration: str,
+               ctx: ErrorContext) -> Procedure:
+    """``alignment.positions`` and ``alignment.index_time`` as a :class:`Procedure`."""
+    raw = alignment.get("positions", 1)
+    index_raw = alignment.get("index_time", "0 s")
+    index_time = _quantity(index_raw, "alignment.index_time").value_si
+    if index_time < 0:
+        raise ctx.error(f"expected a time of 0 s or more per turn, got {show_value(index_raw)}",
+                        "alignment.index_time")
+    names = ", ".join(NAMED_PROCEDURES)
+    if isinstance(raw, (bool, int, float)):
+        if raw < 1:
+            raise ctx.error(f"expected at least 1 position, got {show_value(raw)}",
+                            "alignment.positions")
+        raw = str(raw)
+    if isinstance(raw, str):
+        if raw not in NAMED_PROCEDURES:
+            raise ctx.error(f"unknown procedure {show_value(raw)}: expected one of {names}, or "
+                            f"a list of angles", "alignment.positions")
+        procedure = named_procedure(raw, index_time)
+    else:
+        angles = [convert_quantity(a, "[angle]", field=f"alignment.positions[{i}]",
+                                   example="180 deg").value_si for i, a in enumerate(raw)]
+        relative = tuple(math.remainder(a - angles[0], 2 * math.pi) for a in angles)
+        if len(angles) > 1 and all(abs(a) < 1e-9 for a in relative):
+            raise ctx.error("all angles are equal: that is one position, which turns nothing "
+                            "(write positions: 1, or give different angles)", "alignment.positions")
+        listed = ", ".join(f"{math.degrees(a) % 360:g}" for a in relative)
+        procedure = Procedure(relative, index_time, f"[{listed}] deg")
+    if configuration == "single-axis":
+        try:
+            single_axis_mode(procedure)
+        except ValueError as err:
+            raise ctx.error(str(err), "alignment.positions") from None
+    if procedure.indexed and procedure.dwell(total) <= 0:
+        raise ctx.error(f"the {procedure.turns} turn(s) of {show_value(index_raw)} take the whole "
+                        f"alignment time or more: expected index_time below "
+                        f"{total / procedure.turns:g} s (alignment.time / turns)",
+                        "alignment.index_time")
+    return procedure
 
 
 def _heading(raw: object) -> float:
@@ -500,6 +545,13 @@ def _options(model: dict[str, Any], alignment: dict[str, Any], op: OperatingPoin
                else "form: paper models the paper's arcsin-arccos estimator (use form: strict for atan2)")
         raise ctx.error(f"expected arcsin-arccos, got {show_value(algorithm)}: {why}", "alignment.algorithm")
     weight = model.get("in_run_weight")
+    if op.procedure.indexed and form == "paper":
+        raise ctx.error("form: paper has the paper's one-position closed forms: expected form: "
+                        "strict for a multi-position procedure", "model.form")
+    if op.procedure.indexed and weight is not None:
+        raise ctx.error("in_run_weight weights one dwell: a multi-position procedure needs the "
+                        "in-run law over time (model.in_run: ramp, random_walk or step)",
+                        "model.in_run_weight")
     reading = READINGS[statistic]
     return ModelOptions(form=form, axes=model.get("axes", reading.axes),
                         in_run_weight=None if weight is None else float(weight),

@@ -173,6 +173,40 @@ def azimuth_single_axis(rate_y: np.ndarray, force_y: np.ndarray, gravity: float,
     return np.where(east_half, np.arccos(cos_a), -np.arccos(cos_a))
 
 
+def azimuth_single_axis_indexed(rate_xy: np.ndarray, force_xy: np.ndarray, gravity: float,
+                                vertical_rate: float) -> np.ndarray:
+    """Case heading from the case-frame horizontal components one indexed gyro gives.
+
+    A gyro turned to three or more directions in the case xy plane yields the case-frame
+    ω_x, ω_y (and the accelerometer f_x, f_y) free of their biases
+    (:func:`gyroreq.model.procedure.demodulation`). Levelling as the single-axis estimator
+    (known g): θ = asin(f_x/g), γ = asin(−f_y/(g cos θ)). With M = (R_y(θ)R_x(γ))ᵀ and the
+    level-frame rate (W cos A, −W sin A, −V), ω_x = M₀₀c − M₀₁s − M₀₂V and
+    ω_y = M₁₀c − M₁₁s − M₁₂V for (c, s) = W(cos A, sin A): a 2 × 2 linear system, and
+    A = atan2(s, c). Exact for any tilt; needs neither ω_z nor W. Source: docs/model.md,
+    "Multi-position alignment".
+    """
+    c, s = indexed_level_rate(rate_xy, force_xy, gravity, vertical_rate)
+    return np.arctan2(s, c)
+
+
+def indexed_level_rate(rate_xy: np.ndarray, force_xy: np.ndarray, gravity: float,
+                       vertical_rate: float) -> tuple[np.ndarray, np.ndarray]:
+    """(W cos A, W sin A) solved from the case-frame horizontal components (see
+    :func:`azimuth_single_axis_indexed`)."""
+    f = np.asarray(force_xy, dtype=float)
+    w = np.asarray(rate_xy, dtype=float)
+    pitch = np.arcsin(np.clip(f[..., 0] / gravity, -1.0, 1.0))
+    roll = np.arcsin(np.clip(-f[..., 1] / (gravity * np.cos(pitch)), -1.0, 1.0))
+    m = np.swapaxes(rot_y(pitch) @ rot_x(roll), -1, -2)
+    a11, a12 = m[..., 0, 0], -m[..., 0, 1]
+    a21, a22 = m[..., 1, 0], -m[..., 1, 1]
+    b1 = w[..., 0] + m[..., 0, 2] * vertical_rate
+    b2 = w[..., 1] + m[..., 1, 2] * vertical_rate
+    det = a11 * a22 - a12 * a21
+    return (b1 * a22 - a12 * b2) / det, (a11 * b2 - a21 * b1) / det
+
+
 def sensing_axis_azimuth(heading: float | np.ndarray, pitch: float | np.ndarray,
                          roll: float | np.ndarray) -> np.ndarray:
     """True azimuth of the body y axis' horizontal projection (vectorised)."""

@@ -6,6 +6,8 @@ import math
 from dataclasses import dataclass, replace
 from typing import Literal
 
+from gyroreq.model.procedure import ONE_POSITION, Procedure
+
 EARTH_RATE = 7.2921150e-5
 """Ω, Earth's sidereal rotation rate in rad/s (WGS-84 / IERS value)."""
 
@@ -76,6 +78,9 @@ class OperatingPoint:
     configuration: Configuration = "three-axis"
     gravity: float = 9.81
     earth_rate: float = EARTH_RATE
+    procedure: Procedure = ONE_POSITION
+    """The dwells (docs/model.md, "Multi-position alignment"); ``alignment_time`` is the
+    total, turns included."""
 
     @property
     def horizontal_earth_rate(self) -> float:

@@ -139,6 +139,17 @@ def accel_velocity_random_walk(geo: PaperGeometry, options: ModelOptions) -> flo
     return geo.tan_lat * geo.c / (geo.gravity * math.cos(geo.tilt) * math.sqrt(geo.time))
 
 
+def indexing_angle_error(geo: PaperGeometry, options: ModelOptions) -> float:
+    """s = 0: the paper's procedure has one position and no turn (``form: paper`` is refused
+    for a multi-position procedure)."""
+    return 0.0
+
+
+def indexing_repeatability(geo: PaperGeometry, options: ModelOptions) -> float:
+    """s = 0: one position, no turn (as :func:`indexing_angle_error`)."""
+    return 0.0
+
+
 PaperFunction = Callable[[PaperGeometry, ModelOptions], float]
 
 TERM_FUNCTIONS: dict[str, PaperFunction] = {tid: globals()[function_name(tid)] for tid in TERM_IDS}

@@ -25,12 +25,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
 
 from gyroreq.model import alignment
+from gyroreq.model.dwells import demodulation, single_axis_mode, time_factors
 from gyroreq.model.operating_point import (
     Algorithm,
     ModelOptions,
@@ -39,6 +40,7 @@ from gyroreq.model.operating_point import (
     estimator,
     reduced_heading,
 )
+from gyroreq.model.procedure import ONE_POSITION, Procedure
 from gyroreq.terms import TERM_BY_ID, TERM_IDS, function_name
 
 X, Y, Z = 0, 1, 2
@@ -84,6 +86,24 @@ class Linearization:
     gyro_skews: tuple[tuple[int, int], ...]
     accel_skews: tuple[tuple[int, int], ...]
     algorithm: Algorithm = "arcsin-arccos"
+    procedure: Procedure = ONE_POSITION
+    demodulation: np.ndarray | None = None
+    """(P, 3, 3): the case-frame mean outputs are Σ_p D_p·m_p (None: one position, D = 1)."""
+
+    def at_position(self, p: int) -> Linearization:
+        """The same cases with the body-frame truths of dwell p: R_z(β_p)ᵀ·(ω_c, f_c)."""
+        beta = self.procedure.angles[p]
+        if beta == 0.0:
+            return self
+        rz = alignment.rot_z(beta)
+        return replace(self, rate=self.rate @ rz, force=self.force @ rz)
+
+    def demodulate(self, p: int, body: np.ndarray) -> np.ndarray:
+        """Body-frame perturbations of dwell p (..., 6) → their share of the case-frame means."""
+        if self.demodulation is None:
+            return body
+        d = self.demodulation[p]
+        return np.concatenate([body[..., :3] @ d.T, body[..., 3:] @ d.T], -1)
 
     @property
     def gradient(self) -> np.ndarray:
@@ -105,12 +125,12 @@ def cases(op: OperatingPoint, algorithm: Algorithm = "arcsin-arccos",
     its natural branch (both at exactly ψ' = 45°).
     """
     q = math.pi / 4
-    if op.configuration == "single-axis" and op.heading is not None:
+    if op.configuration == "single-axis" and op.heading is not None and not indexed_full(op):
         check_single_axis_heading(op.heading)
     if headings is None:
         if op.heading is not None:
             headings = [op.heading]
-        elif algorithm == "atan2" and op.configuration == "three-axis":
+        elif heading_grid(op, algorithm):
             headings = list(np.arange(0.0, 2 * math.pi, HEADING_GRID_STEP))
         else:
             headings = [q, -q, 3 * q, -3 * q]
@@ -127,6 +147,19 @@ def cases(op: OperatingPoint, algorithm: Algorithm = "arcsin-arccos",
             for pitch in (tilt, -tilt):
                 for roll in (tilt, -tilt):
                     yield Case(float(heading), pitch, roll, branch)
+
+
+def indexed_full(op: OperatingPoint) -> bool:
+    """One gyro turned to three or more directions: both horizontal components are known."""
+    return op.configuration == "single-axis" and single_axis_mode(op.procedure) == "full"
+
+
+def heading_grid(op: OperatingPoint, algorithm: Algorithm) -> bool:
+    """Whether the worst heading is found on a heading grid (no closed-form worst heading):
+    the ``atan2`` estimator, and one gyro indexed to three or more directions."""
+    if op.heading is not None:
+        return False
+    return (algorithm == "atan2" and op.configuration == "three-axis") or indexed_full(op)
 
 
 def _natural_branch(heading: float) -> alignment.Branch:
@@ -158,6 +191,19 @@ def linearize(op: OperatingPoint, cases: Sequence[Case],
     p = np.array([c.pitch for c in cases])
     r = np.array([c.roll for c in cases])
     rate, force = alignment.true_measurements(op.latitude, heading, p, r, op.gravity, op.earth_rate)
+    lin = _linearize_case_frame(op, heading, p, r, rate, force, cases, algorithm)
+    if not op.procedure.indexed:
+        return lin
+    return replace(lin, procedure=op.procedure,
+                   demodulation=demodulation(op.procedure, op.configuration))
+
+
+def _linearize_case_frame(op: OperatingPoint, heading: np.ndarray, p: np.ndarray, r: np.ndarray,
+                          rate: np.ndarray, force: np.ndarray, cases: Sequence[Case],
+                          algorithm: Algorithm) -> Linearization:
+    """The gradients with respect to the case-frame (demodulated) mean outputs."""
+    if indexed_full(op):
+        return _linearize_single_axis_indexed(op, rate, force)
     if op.configuration == "single-axis":
         return _linearize_single_axis(op, heading, p, r, rate, force)
     w_h, g = op.horizontal_earth_rate, op.gravity
@@ -203,6 +249,35 @@ def _linearize_single_axis(op: OperatingPoint, heading: np.ndarray, pitch: np.nd
     d_elevation = -1.0 / (g * cos_e)
     accel_gradient = np.stack([zero, -(v / w_h + cos_a * sin_e / cos_e) * d_elevation / sin_a, zero], -1)
     return Linearization(gyro_gradient, accel_gradient, rate, force, (Y,),
+                         GYRO_SKEWS_SINGLE_AXIS, ACCEL_SKEWS_SINGLE_AXIS, "arcsin-arccos")
+
+
+INDEXED_STEP = 1e-6
+"""Relative step of the central differences of the indexed single-gyro estimator."""
+
+
+def _linearize_single_axis_indexed(op: OperatingPoint, rate: np.ndarray,
+                                   force: np.ndarray) -> Linearization:
+    """Gradient of :func:`~gyroreq.model.alignment.azimuth_single_axis_indexed` in ω_x, ω_y,
+    f_x, f_y, by central differences (steps 10⁻⁶·W and 10⁻⁶·g: truncation error ~10⁻¹²
+    relative, rounding ~10⁻¹⁰)."""
+    g, v = op.gravity, op.vertical_earth_rate
+    steps = (INDEXED_STEP * op.horizontal_earth_rate, INDEXED_STEP * g)
+    gradients = []
+    for truth, step, other in ((rate, steps[0], force), (force, steps[1], rate)):
+        grad = np.zeros_like(truth)
+        for k in (X, Y):
+            up, down = truth.copy(), truth.copy()
+            up[:, k] += step
+            down[:, k] -= step
+            args_up = (up, other) if truth is rate else (other, up)
+            args_down = (down, other) if truth is rate else (other, down)
+            a_up = alignment.azimuth_single_axis_indexed(args_up[0][:, :2], args_up[1][:, :2], g, v)
+            a_down = alignment.azimuth_single_axis_indexed(args_down[0][:, :2], args_down[1][:, :2],
+                                                           g, v)
+            grad[:, k] = alignment.wrap_angle(a_up - a_down) / (2 * step)
+        gradients.append(grad)
+    return Linearization(gradients[0], gradients[1], rate, force, (Y,),
                          GYRO_SKEWS_SINGLE_AXIS, ACCEL_SKEWS_SINGLE_AXIS, "arcsin-arccos")
 
 
@@ -294,8 +369,9 @@ def gyro_bias_repeatability(lin: Linearization, op: OperatingPoint, options: Mod
 
 
 def gyro_in_run_bias(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
-    """In-run gyro bias change δω: its T-average is w·δω_k, w of the ``in_run`` law (½, 1/√3, 1)."""
-    return _axis_rows(lin, "gyro", _ones(lin, options.in_run_factor))
+    """In-run gyro bias change δω_k on each axis; time law ``in_run`` (one dwell of T: its
+    T-average w·δω_k, w of the model's ``in_run`` law: ½, 1/√3, 1)."""
+    return _axis_rows(lin, "gyro", _ones(lin))
 
 
 def gyro_scale_factor(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
@@ -309,13 +385,14 @@ def gyro_misalignment(lin: Linearization, op: OperatingPoint, options: ModelOpti
 
 
 def gyro_quantization(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
-    """Pulse value μ: a pulse-count error of one pulse per axis is a rate error μ/T."""
-    return _axis_rows(lin, "gyro", _ones(lin, 1.0 / op.alignment_time))
+    """Pulse value μ: one pulse per axis; time law ``pulse`` (over a dwell T_d a rate error μ/T_d)."""
+    return _axis_rows(lin, "gyro", _ones(lin))
 
 
 def gyro_random_walk(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
-    """Angle random walk R (rad/√s): the T-average of white rate noise has σ R/√T per axis."""
-    return _axis_rows(lin, "gyro", _ones(lin, 1.0 / math.sqrt(op.alignment_time)))
+    """Angle random walk R (rad/√s) per axis; time law ``white`` (the T_d-average of white rate
+    noise has σ R/√T_d)."""
+    return _axis_rows(lin, "gyro", _ones(lin))
 
 
 def gyro_g_sensitivity(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
@@ -330,9 +407,9 @@ def gyro_g_sensitivity(lin: Linearization, op: OperatingPoint, options: ModelOpt
 
 
 def gyro_rate_random_walk(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
-    """Rate random walk K (rad/s^1.5): a bias b(t) = K·W(t) from turn-on; its T-average has
-    σ K·√(T/3) per axis."""
-    return _axis_rows(lin, "gyro", _ones(lin, math.sqrt(op.alignment_time / 3.0)))
+    """Rate random walk K (rad/s^1.5) per axis: a bias b(t) = K·W(t) from turn-on; time law
+    ``walk`` (one dwell of T: σ K·√(T/3))."""
+    return _axis_rows(lin, "gyro", _ones(lin))
 
 
 def accel_bias_repeatability(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
@@ -341,8 +418,8 @@ def accel_bias_repeatability(lin: Linearization, op: OperatingPoint, options: Mo
 
 
 def accel_in_run_bias(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
-    """In-run accelerometer bias change: w·δτ_k, w of the ``in_run`` law."""
-    return _axis_rows(lin, "accel", _ones(lin, options.in_run_factor))
+    """In-run accelerometer bias change δτ_k; time law ``in_run`` (one dwell: w·δτ_k)."""
+    return _axis_rows(lin, "accel", _ones(lin))
 
 
 def accel_scale_factor(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
@@ -356,14 +433,32 @@ def accel_misalignment(lin: Linearization, op: OperatingPoint, options: ModelOpt
 
 
 def accel_quantization(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
-    """Pulse value q (m/s): a mean-force error of q/T per axis."""
-    return _axis_rows(lin, "accel", _ones(lin, 1.0 / op.alignment_time))
+    """Pulse value q (m/s) per axis; time law ``pulse`` (a mean-force error q/T_d per dwell)."""
+    return _axis_rows(lin, "accel", _ones(lin))
 
 
 def accel_velocity_random_walk(lin: Linearization, op: OperatingPoint,
                                options: ModelOptions) -> np.ndarray:
-    """Velocity random walk (m/s^1.5): white force noise averaged over T has σ VRW/√T per axis."""
-    return _axis_rows(lin, "accel", _ones(lin, 1.0 / math.sqrt(op.alignment_time)))
+    """Velocity random walk (m/s^1.5) per axis; time law ``white`` (σ VRW/√T_d per dwell)."""
+    return _axis_rows(lin, "accel", _ones(lin))
+
+
+def indexing_angle_error(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
+    """Indexing angle error ε (rad, 1σ per stop): the sensor stops at β + ε, so it reads
+    R_z(−ε)·(ω_b, f_b) ≈ (ω_b, f_b) − ε·ẑ×(ω_b, f_b): δω̃ = (ω_b,y, −ω_b,x, 0) and likewise
+    δf̃, one component; time law ``stop`` (none without a turn)."""
+    out = np.zeros((lin.cases, 1, 6))
+    for offset, truth in ((0, lin.rate), (3, lin.force)):
+        turned = np.stack([truth[:, Y], -truth[:, X], np.zeros(lin.cases)], -1)
+        for k in lin.axes:
+            out[:, 0, offset + k] = turned[:, k]
+    return out
+
+
+def indexing_repeatability(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
+    """Bias change across a turn Δω_t (rad/s, 1σ per turn and gyro axis): a gyro bias step at
+    each turn, kept to the end; time law ``turn``."""
+    return _axis_rows(lin, "gyro", _ones(lin))
 
 
 TermFunction = Callable[[Linearization, OperatingPoint, ModelOptions], np.ndarray]
@@ -372,11 +467,52 @@ TERM_FUNCTIONS: dict[str, TermFunction] = {tid: globals()[function_name(tid)] fo
 """Each term id → the function of this module named after it (see :func:`~gyroreq.terms.function_name`)."""
 
 
+CANCELLED = 1e-12
+"""A demodulated sum below this fraction of the sum of its dwells' magnitudes is a cancellation."""
+
+
+def perturbation(lin: Linearization, op: OperatingPoint, options: ModelOptions,
+                 term_id: str) -> np.ndarray:
+    """P_k of one term: (cases, components, 6), the case-frame mean outputs' change per unit.
+
+    The term's function gives the body-frame change at each dwell p (its truths
+    R_z(β_p)ᵀ·(ω_c, f_c)); the demodulation D_p carries it to the case frame and the term's
+    time law L (P × r, :func:`~gyroreq.model.procedure.time_factors`) weights the dwells:
+    P_kr = Σ_p L_pr·D_p·P_k(p). With r > 1 independent factors, the component's realising
+    change is Σ_r z_r·P_kr with z_r = c_kr/‖c_k‖ (so G·P_k = ‖c_k‖, the RSS over the factors)
+    or, for pulse counts under a worst-sign rule, z_r = sign c_kr (Σ_r |c_kr|). One
+    position: P_k = L·P_k(1), the familiar factors.
+    """
+    term = TERM_BY_ID[term_id]
+    function = TERM_FUNCTIONS[term_id]
+    factors = time_factors(op.procedure, op.alignment_time, term.time, options.in_run,
+                           options.in_run_weight)                                   # (P, r)
+    total: np.ndarray | None = None
+    scale: np.ndarray | None = None
+    for p in range(op.procedure.positions):
+        body = lin.demodulate(p, function(lin.at_position(p), op, options))          # (c, k, 6)
+        share = body[:, :, None, :] * factors[p][None, None, :, None]                 # (c, k, r, 6)
+        total = share if total is None else total + share
+        scale = np.abs(share) if scale is None else scale + np.abs(share)
+    assert total is not None and scale is not None
+    if op.procedure.indexed:  # what cancels, cancels exactly (not to 1e-16 of rounding)
+        total = np.where(np.abs(total) <= CANCELLED * scale, 0.0, total)
+    if total.shape[2] == 1:
+        return total[:, :, 0, :]
+    c = np.einsum("ckrm,cm->ckr", total, lin.gradient)
+    if term.time == "pulse" and _rule(term.nature, options)[0] == "sum":
+        z = np.sign(c)
+    else:
+        norm = np.sqrt(np.sum(c**2, -1, keepdims=True))
+        with np.errstate(invalid="ignore", divide="ignore"):
+            z = np.where(norm > 0, c / norm, 0.0)
+    return np.einsum("ckr,ckrm->ckm", z, total)
+
+
 def coefficients(lin: Linearization, op: OperatingPoint, options: ModelOptions,
                  term_id: str) -> np.ndarray:
     """c_k = G·P_k of one term: (cases, components), rad of azimuth per SI unit."""
-    perturbation = TERM_FUNCTIONS[term_id](lin, op, options)
-    return np.einsum("ckm,cm->ck", perturbation, lin.gradient)
+    return np.einsum("ckm,cm->ck", perturbation(lin, op, options, term_id), lin.gradient)
 
 
 def case_sensitivities(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
@@ -399,7 +535,7 @@ def evaluation(op: OperatingPoint, options: ModelOptions) -> tuple[tuple[Case, .
     algorithm = estimator(op, options)
     base = list(cases(op, algorithm))
     lin = linearize(op, base, algorithm)
-    if not (algorithm == "atan2" and op.heading is None):
+    if not heading_grid(op, algorithm):
         return tuple(base), lin
     coarse = case_sensitivities(lin, op, options)
     headings = np.array([c.heading for c in base])
@@ -410,7 +546,8 @@ def evaluation(op: OperatingPoint, options: ModelOptions) -> tuple[tuple[Case, .
     extra = linearize(op, refined, algorithm)
     arrays = [np.concatenate([getattr(lin, name), getattr(extra, name)])
               for name in ("gyro_gradient", "accel_gradient", "rate", "force")]
-    return tuple(base + refined), Linearization(*arrays, lin.axes, lin.gyro_skews, lin.accel_skews, algorithm)
+    return tuple(base + refined), replace(lin, gyro_gradient=arrays[0], accel_gradient=arrays[1],
+                                          rate=arrays[2], force=arrays[3])
 
 
 def sensitivities(op: OperatingPoint, options: ModelOptions) -> np.ndarray:

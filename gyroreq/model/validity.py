@@ -115,7 +115,7 @@ def check(op: OperatingPoint, options: ModelOptions, values_si: np.ndarray) -> V
         if x == 0.0:
             continue
         nature = TERM_BY_ID[tid].nature
-        perturbation = strict.TERM_FUNCTIONS[tid](lin, op, lin_options)      # (cases, comps, 6)
+        perturbation = strict.perturbation(lin, op, lin_options, tid)        # (cases, comps, 6)
         c = np.einsum("ckm,cm->ck", perturbation, lin.gradient)
         weights = strict.component_weights(c, nature, lin_options)          # (cases, comps)
         shift = x * np.einsum("ck,ckm->cm", weights, perturbation)           # (cases, 6)
@@ -157,9 +157,15 @@ def horizontal_rate_error(op: OperatingPoint, algorithm: str, case: strict.Case,
 
     Three-axis: the horizontal part of the level-frame rate, estimated minus true; for
     arcsin-arccos an argument of its arcsin or arccos beyond ±W counts as reaching W.
-    Single-axis: W × the change of the arccos argument (ω_y + V sin e)/(W cos e); an
+    One gyro indexed to three or more directions: the change of the solved
+    (W cos A, W sin A). Single-axis: W × the change of the arccos argument (ω_y + V sin e)/(W cos e); an
     argument beyond ±1 counts as reaching W.
     """
+    if strict.indexed_full(op):
+        true_cs = alignment.indexed_level_rate(rate[:2], force[:2], op.gravity, op.vertical_earth_rate)
+        est_cs = alignment.indexed_level_rate(rate_e[:2], force_e[:2], op.gravity,
+                                              op.vertical_earth_rate)
+        return float(np.hypot(est_cs[0] - true_cs[0], est_cs[1] - true_cs[1]))
     if op.configuration == "single-axis":
         def argument(r: np.ndarray, f: np.ndarray) -> float:
             sin_e = float(np.clip(-f[1] / op.gravity, -1.0, 1.0))
@@ -183,6 +189,9 @@ def horizontal_rate_error(op: OperatingPoint, algorithm: str, case: strict.Case,
 
 def _estimate(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.ndarray,
               force: np.ndarray, truth: float) -> float:
+    if strict.indexed_full(op):
+        return float(alignment.azimuth_single_axis_indexed(rate[:2], force[:2], op.gravity,
+                                                           op.vertical_earth_rate))
     if op.configuration == "single-axis":
         return float(alignment.azimuth_single_axis(rate[1], force[1], op.gravity,
                                                    op.horizontal_earth_rate, op.vertical_earth_rate,
@@ -194,7 +203,7 @@ def _estimate(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.nd
 
 def _true_azimuth(op: OperatingPoint, case_list: Sequence[strict.Case]) -> np.ndarray:
     heading = np.array([c.heading for c in case_list])
-    if op.configuration == "three-axis":
+    if op.configuration == "three-axis" or strict.indexed_full(op):
         return heading
     return alignment.sensing_axis_azimuth(heading, np.array([c.pitch for c in case_list]),
                                           np.array([c.roll for c in case_list]))

@@ -61,7 +61,16 @@ def operating_point_document(result: HasOperatingPoint) -> dict[str, Any]:
         "gravity_mps2": op.gravity,
         "gravity_source": result.gravity_source,
         "earth_rate_radps": op.earth_rate,
+        "procedure": procedure_document(op),
     }
+
+
+def procedure_document(op: Any) -> dict[str, Any]:
+    """``procedure`` {name, positions, angles_deg, turns, index_time_s, dwell_s} of an operating point."""
+    proc = op.procedure
+    return {"name": proc.name, "positions": proc.positions,
+            "angles_deg": [math.degrees(a) % 360.0 for a in proc.angles], "turns": proc.turns,
+            "index_time_s": proc.index_time, "dwell_s": proc.dwell(op.alignment_time)}
 
 
 HALF_TURN_ARCMIN = 180 * 60

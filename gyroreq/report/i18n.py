@@ -6,6 +6,8 @@ English. Russian term names follow Davydov & Dudko (2017), Table 1.
 
 from __future__ import annotations
 
+from typing import Any
+
 LANGUAGES = ("en", "ru", "uk")
 
 _TERM_NAMES: dict[str, dict[str, str]] = {
@@ -65,6 +67,9 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "conventions": "Conventions",
         "latitude": "Latitude φ",
         "alignment_time": "Alignment (averaging) time T",
+        "procedure": "Procedure",
+        "procedure_one": "one position",
+        "procedure_many": "{n} positions ({angles}), {turns} turn(s) of {index} s, dwell {dwell} s each",
         "max_tilt": "Tilt bound θ",
         "heading": "Heading",
         "heading_worst": "worst case (ψ' = 45°)",
@@ -177,6 +182,9 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "conventions": "Соглашения",
         "latitude": "Широта φ",
         "alignment_time": "Время осреднения T",
+        "procedure": "Процедура",
+        "procedure_one": "одно положение",
+        "procedure_many": "{n} положения ({angles}), поворотов {turns} по {index} с, осреднение {dwell} с в каждом",
         "max_tilt": "Наклон не более θ",
         "heading": "Курс",
         "heading_worst": "наихудший (ψ' = 45°)",
@@ -289,6 +297,9 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "conventions": "Домовленості",
         "latitude": "Широта φ",
         "alignment_time": "Час осереднення T",
+        "procedure": "Процедура",
+        "procedure_one": "одне положення",
+        "procedure_many": "{n} положення ({angles}), поворотів {turns} по {index} с, осереднення {dwell} с у кожному",
         "max_tilt": "Нахил не більше θ",
         "heading": "Курс",
         "heading_worst": "найгірший (ψ' = 45°)",
@@ -574,6 +585,14 @@ class Translator:
     def __call__(self, key: str, **fields: object) -> str:
         text = _MESSAGES[self.lang].get(key) or _MESSAGES["en"].get(key, key)
         return text.format(**fields) if fields else text
+
+    def procedure(self, proc: dict[str, Any]) -> str:
+        """The procedure of an operating-point document (``procedure``) in words."""
+        if proc["turns"] == 0:
+            return self("procedure_one")
+        angles = ", ".join(f"{a:g}°" for a in proc["angles_deg"])
+        return self("procedure_many", n=proc["positions"], angles=angles, turns=proc["turns"],
+                    index=f"{proc['index_time_s']:g}", dwell=f"{proc['dwell_s']:.4g}")
 
     def term_name(self, term_id: str) -> str:
         """The localised name of a term id such as ``gyro.bias_repeatability`` (an unknown id as is)."""

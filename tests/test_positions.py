@@ -1,0 +1,260 @@
+"""Multi-position alignment: closed forms, and the linearisation against the exact estimator.
+
+Closed forms (derived here, level case unless said otherwise; W = Ω cos φ, T the total time,
+τ the time per turn, T_d the dwell):
+
+* three-axis atan2, δA = −(sin A·δω_x + cos A·δω_y)/W on the case-frame mean;
+  2 positions (0°, 180°) average R_z(0)m₀ and R_z(180°)m₁: a body-frame horizontal bias
+  cancels; white noise of density N gives per component (N²/T_d + N²/T_d)/4 = N²/(T − τ),
+  so σ_A = N/(W·√(T − τ)) (the random walk over the total dwell time);
+* a ramp δω·t/T: dwell means u_p = t̄_p/T, the demodulated error (u₀ − u₁)/2·δω =
+  −(T_d + τ)/(2T)·δω; the order 0, 180, 180, 0 gives (u₀ − u₁ − u₂ + u₃)/4 = 0;
+* an indexing angle error ε per stop: the stop's dwell reads R_z(−ε)·m, so the case-frame
+  mean turns by −ε/P per stopped dwell: σ_A = ε/2 (2 positions), ε·√3/4 (4 positions);
+* a bias step Δ at each turn (1σ per turn): 2 positions Δ/2 per axis, 0, 180, 180, 0:
+  (−Δ₁ + Δ₂)/4, σ = Δ·√2/4 per axis;
+* one gyro, 2 positions: the half-difference (m₀ − m₁)/2 has no bias and white-noise
+  variance N²/(2T_d); 4 positions: both components, each N²/(2T_d), and the atan2-type
+  solution has σ_A = N/(W·√(2T_d)) at every heading.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from gyroreq.model import alignment as alg
+from gyroreq.model import strict
+from gyroreq.model.dwells import random_walk_covariance, time_factors
+from gyroreq.model.operating_point import ModelOptions, OperatingPoint
+from gyroreq.model.procedure import Procedure, named_procedure
+from gyroreq.terms import TERM_IDS
+
+DEG = math.pi / 180
+DEG_H = DEG / 3600
+LAT = 45 * DEG
+T = 600.0
+TAU = 12.0
+OPTIONS = ModelOptions(axes="rss", quantization="sigma")
+
+
+def op_with(name: str, *, heading: float | None = 30 * DEG, tilt: float = 0.0,
+            configuration: str = "three-axis", index_time: float = TAU) -> OperatingPoint:
+    return OperatingPoint(latitude=LAT, alignment_time=T, max_tilt=tilt, heading=heading,
+                          configuration=configuration, gravity=9.80,
+                          procedure=named_procedure(name, index_time))
+
+
+def s(op: OperatingPoint, term: str, options: ModelOptions = OPTIONS) -> float:
+    return float(strict.sensitivities(op, options)[TERM_IDS.index(term)])
+
+
+# --------------------------------------------------------------------------- time factors
+
+def test_one_dwell_gives_the_familiar_factors():
+    one = Procedure()
+    assert time_factors(one, T, "white")[0, 0] == pytest.approx(1 / math.sqrt(T))
+    assert time_factors(one, T, "pulse")[0, 0] == pytest.approx(1 / T)
+    assert time_factors(one, T, "walk")[0, 0] ** 2 == pytest.approx(T / 3)
+    assert time_factors(one, T, "in_run", "ramp")[0, 0] == pytest.approx(0.5)
+    assert time_factors(one, T, "in_run", "random_walk")[0, 0] ** 2 == pytest.approx(1 / 3)
+    assert time_factors(one, T, "stop").shape == (1, 0)
+
+
+def test_random_walk_covariance_by_quadrature():
+    """∫∫ min(s, t) over two dwells by a 400 × 400 midpoint rule (error ~1e-6 relative)."""
+    intervals = np.array([[0.0, 100.0], [130.0, 230.0]])
+    n = 400
+    grids = [a + (np.arange(n) + 0.5) * (b - a) / n for a, b in intervals]
+    numeric = np.array([[np.mean(np.minimum.outer(gp, gq)) for gq in grids] for gp in grids])
+    np.testing.assert_allclose(random_walk_covariance(intervals), numeric, rtol=1e-5)
+
+
+def test_dwells_and_turns():
+    p = named_procedure("2-symmetric", 10.0)
+    assert (p.positions, p.turns) == (4, 2)
+    assert p.dwell(600.0) == pytest.approx(145.0)
+    np.testing.assert_allclose([a for a, _ in p.intervals(600.0)], [0, 155, 300, 455])
+    np.testing.assert_array_equal(p.stops(), [0, 1, 1, 2])
+
+
+# --------------------------------------------------------------------------- closed forms
+
+def test_two_positions_cancel_the_horizontal_bias_and_average_the_noise():
+    op1 = op_with("1")
+    op2 = op_with("2")
+    w = op2.horizontal_earth_rate
+    assert s(op1, "gyro.bias_repeatability") > 1e3
+    assert s(op2, "gyro.bias_repeatability") < 1e-9 * s(op1, "gyro.bias_repeatability")
+    assert s(op2, "gyro.random_walk") == pytest.approx(1 / (w * math.sqrt(T - TAU)), rel=1e-9)
+    assert s(op1, "gyro.random_walk") == pytest.approx(1 / (w * math.sqrt(T)), rel=1e-9)
+
+
+@pytest.mark.parametrize("heading", [0.0, 30 * DEG, 45 * DEG, 100 * DEG])
+def test_ramp_drift_depends_on_the_order(heading):
+    op2 = op_with("2", heading=heading)
+    w = op2.horizontal_earth_rate
+    dwell = (T - TAU) / 2
+    expected = (dwell + TAU) / (2 * T) / w * math.hypot(math.sin(heading), math.cos(heading))
+    assert s(op2, "gyro.in_run_bias") == pytest.approx(expected, rel=1e-9)
+    assert s(op_with("2-symmetric", heading=heading), "gyro.in_run_bias") < 1e-9 * expected
+
+
+def test_indexing_terms_closed_forms():
+    for name, angle_factor in (("2", 0.5), ("4", math.sqrt(3) / 4)):
+        assert s(op_with(name), "indexing.angle_error") == pytest.approx(angle_factor, rel=1e-9)
+    assert s(op_with("1"), "indexing.angle_error") == 0.0
+    op2 = op_with("2")
+    w = op2.horizontal_earth_rate
+    # a step Δ/2 per horizontal axis, RSS over x and y at heading A: (Δ/2)/W
+    assert s(op2, "indexing.repeatability") == pytest.approx(0.5 / w, rel=1e-9)
+    assert s(op_with("2-symmetric"), "indexing.repeatability") == pytest.approx(
+        math.sqrt(2) / 4 / w, rel=1e-9)
+
+
+def test_single_gyro_two_and_four_positions():
+    heading = 30 * DEG
+    for name in ("2", "4"):
+        op = op_with(name, heading=heading, configuration="single-axis", tilt=3 * DEG)
+        assert s(op, "gyro.bias_repeatability") < 1e-12 * 1e4
+        assert s(op, "accel.bias_repeatability") < 1e-12 * 1e4
+    # level, 2 positions: ΔA_y = −δω_y/(W sin A_y), with the sensing axis at A + 90°
+    op = op_with("2", heading=heading, configuration="single-axis")
+    dwell = (T - TAU) / 2
+    sin_ay = abs(math.sin(heading + math.pi / 2))
+    w = op.horizontal_earth_rate
+    assert s(op, "gyro.random_walk") == pytest.approx(1 / (w * sin_ay * math.sqrt(2 * dwell)),
+                                                      rel=1e-9)
+    op4 = op_with("4", heading=None, configuration="single-axis")
+    dwell4 = (T - 3 * TAU) / 4
+    assert s(op4, "gyro.random_walk") == pytest.approx(1 / (w * math.sqrt(2 * dwell4)), rel=1e-6)
+
+
+# --------------------------------------------------------------------------- exact estimator
+
+def _demodulated_azimuth(op: OperatingPoint, case: strict.Case, rate_err, force_err) -> float:
+    """Run the procedure dwell by dwell: body outputs R_z(β)ᵀ·truth + error(β), demodulate,
+    estimate. ``*_err(body_rate, body_force, p)`` give each dwell's output error."""
+    rate_c, force_c = alg.true_measurements(op.latitude, case.heading, case.pitch, case.roll,
+                                            op.gravity, op.earth_rate)
+    angles = op.procedure.angles
+    rates, forces = [], []
+    for p, beta in enumerate(angles):
+        rz = alg.rot_z(beta)
+        rb, fb = rz.T @ rate_c, rz.T @ force_c
+        rates.append(rb + rate_err(rb, fb, p))
+        forces.append(fb + force_err(rb, fb, p))
+    if op.configuration == "three-axis":
+        w = np.mean([alg.rot_z(b) @ r for b, r in zip(angles, rates, strict=True)], axis=0)
+        f = np.mean([alg.rot_z(b) @ x for b, x in zip(angles, forces, strict=True)], axis=0)
+        return float(alg.azimuth_three_axis(w, f, op.gravity, op.horizontal_earth_rate,
+                                            algorithm="atan2"))
+    # one gyro: least squares of m_p = −sin β·u_x + cos β·u_y + b
+    h = np.array([[-math.sin(b), math.cos(b), 1.0] for b in angles])
+    u = np.linalg.lstsq(h, np.array([r[1] for r in rates]), rcond=None)[0]
+    v = np.linalg.lstsq(h, np.array([x[1] for x in forces]), rcond=None)[0]
+    return float(alg.azimuth_single_axis_indexed(u[:2], v[:2], op.gravity, op.vertical_earth_rate))
+
+
+PROCEDURES = [("three-axis", "2"), ("three-axis", "4"), ("three-axis", "2-symmetric"),
+              ("single-axis", "4")]
+
+
+@pytest.mark.parametrize(("configuration", "name"), PROCEDURES)
+def test_linearisation_matches_the_exact_procedure(configuration, name):
+    """Scale factor, skew and in-run ramp at a tilted attitude: c_k against central
+    differences of the dwell-by-dwell estimator (h = 1e-6 of the signal; rtol 1e-5)."""
+    op = op_with(name, configuration=configuration, tilt=4 * DEG)
+    case = strict.Case(35 * DEG, 4 * DEG, -3 * DEG)
+    lin = strict.linearize(op, [case], "atan2")
+    k = 1  # the y axis exists in both configurations
+    intervals = np.asarray(op.procedure.intervals(T))
+    ramp = intervals.mean(axis=1) / T
+    e = np.eye(3)
+    def none(h):
+        return lambda r, f, p: 0 * r
+
+    checks = {
+        "gyro.scale_factor": (lambda h: (lambda r, f, p: h * r[k] * e[k]), none),
+        "accel.scale_factor": (none, lambda h: (lambda r, f, p: h * f[k] * e[k])),
+        "gyro.in_run_bias": (lambda h: (lambda r, f, p: h * ramp[p] * e[k]), none),
+        "gyro.misalignment": (lambda h: (lambda r, f, p: h * r[2] * e[k]), none),
+    }
+    component = {"gyro.scale_factor": 0, "accel.scale_factor": 0, "gyro.in_run_bias": 0,
+                 "gyro.misalignment": 1 if configuration == "single-axis" else 3}  # the y→z skew
+    options = ModelOptions(axes="worst", in_run="ramp")
+    for term, (rate_err, force_err) in checks.items():
+        c = strict.coefficients(lin, op, options, term)[0]
+        index = component[term] if configuration == "single-axis" or term.endswith("misalignment") \
+            else k
+        # a rate error of 1e-4·W (relative second-order error ~1e-8); a ratio of 1e-6
+        h = 1e-4 * op.horizontal_earth_rate if term == "gyro.in_run_bias" else 1e-6
+        up = _demodulated_azimuth(op, case, rate_err(h), force_err(h))
+        down = _demodulated_azimuth(op, case, rate_err(-h), force_err(-h))
+        numeric = alg.wrap_angle(np.array(up - down)) / (2 * h)
+        assert c[index] == pytest.approx(float(numeric), rel=1e-5, abs=1e-9), term
+
+
+# --------------------------------------------------------------------------- validity
+
+@pytest.mark.parametrize(("configuration", "name"), [("three-axis", "2"), ("three-axis", "4"),
+                                                     ("single-axis", "2"), ("single-axis", "4")])
+def test_exact_estimator_agrees_with_first_order(configuration, name):
+    from gyroreq.model import validity
+
+    op = op_with(name, heading=None, configuration=configuration, tilt=5 * DEG)
+    values = np.zeros(len(TERM_IDS))
+    for term, value in (("gyro.bias_repeatability", 1 * DEG_H), ("gyro.scale_factor", 100e-6),
+                        ("gyro.random_walk", 0.01 * DEG / 60), ("accel.bias_repeatability", 1e-3),
+                        ("indexing.angle_error", 20 * DEG / 3600)):
+        values[TERM_IDS.index(term)] = value
+    check = validity.check(op, OPTIONS, values)
+    assert check.status == "valid", check
+    for t in check.terms.values():
+        if t.first_order > 1e-6:
+            assert t.ratio == pytest.approx(1.0, abs=0.01), t
+
+
+# --------------------------------------------------------------------------- bad input
+
+SPEC = """gyroreq: 1
+name: north finder
+site: {latitude: 45 deg}
+alignment: {time: 10 min, configuration: CONFIG, POSITIONS}
+requirement: {azimuth: 3 arcmin}
+sensors:
+  gyro: {bias_repeatability: 1 deg/h, random_walk: 0.01 deg/sqrt(h)}
+MODEL
+"""
+
+
+@pytest.mark.parametrize(("positions", "config", "model", "fragment"), [
+    ("positions: 0", "three-axis", "", "alignment.positions: expected at least 1 position"),
+    ("positions: -2", "three-axis", "", "alignment.positions: expected at least 1 position"),
+    ("positions: 3", "three-axis", "", "alignment.positions: unknown procedure '3'"),
+    ("positions: eight", "three-axis", "", "alignment.positions: unknown procedure 'eight'"),
+    ("positions: [0 deg, 0 deg, 360 deg]", "three-axis", "", "all angles are equal"),
+    ("positions: [0 deg, 90 deg]", "single-axis", "", "do not separate the bias"),
+    ("positions: [0 deg, 180 m]", "three-axis", "", "alignment.positions[1]"),
+    ("positions: 2, index_time: -1 s", "three-axis", "", "alignment.index_time: expected a time"),
+    ("positions: 2, index_time: 10 min", "three-axis", "", "alignment.index_time: the 1 turn"),
+    ("positions: 4, index_time: 4 min", "three-axis", "", "alignment.index_time: the 3 turn"),
+    ("positions: 2, index_axis: x", "three-axis", "", "index_axis"),
+    ("positions: 2", "three-axis", "model: {form: paper}", "model.form"),
+    ("positions: 2", "three-axis", "model: {in_run_weight: 0.5}", "model.in_run_weight"),
+])
+def test_bad_procedures_exit_2_with_one_line(tmp_path, capsys, positions, config, model, fragment):
+    from conftest import one_line
+
+    from gyroreq.cli import main
+
+    path = tmp_path / "spec.yaml"
+    path.write_text(SPEC.replace("CONFIG", config).replace("POSITIONS", positions)
+                    .replace("MODEL", model), encoding="utf-8")
+    out = tmp_path / "out.md"
+    assert main(["report", str(path), "-o", str(out)]) == 2
+    line = one_line(capsys)
+    assert str(path) in line and fragment in line, line
+    assert not out.exists()
