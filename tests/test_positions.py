@@ -103,7 +103,9 @@ def test_ramp_drift_depends_on_the_order(heading):
 
 
 def test_indexing_terms_closed_forms():
-    for name, angle_factor in (("2", 0.5), ("4", math.sqrt(3) / 4)):
+    # ΔA = Σ_p ε_stop(p)/P: stops [0, 1] → ε/2; [0, 1, 2, 3] → ε√3/4; [0, 1, 1, 2] → ε√5/4
+    for name, angle_factor in (("2", 0.5), ("4", math.sqrt(3) / 4),
+                               ("2-symmetric", math.sqrt(5) / 4)):
         assert s(op_with(name), "indexing.angle_error") == pytest.approx(angle_factor, rel=1e-9)
     assert s(op_with("1"), "indexing.angle_error") == 0.0
     op2 = op_with("2")
@@ -258,3 +260,145 @@ def test_bad_procedures_exit_2_with_one_line(tmp_path, capsys, positions, config
     line = one_line(capsys)
     assert str(path) in line and fragment in line, line
     assert not out.exists()
+
+
+# --------------------------------------------------------------------------- design
+
+NOISE_ONLY = """gyroreq: 1
+name: one-gyro north finder, noise only
+site: {latitude: 45 deg}
+alignment: {time: 10 min, configuration: single-axis, positions: 2, index_time: 15 s,
+            max_tilt: 0 deg}
+requirement: {azimuth: 3 arcmin}
+sensors:
+  gyro: {random_walk: 0.01 deg/sqrt(h)}
+"""
+
+
+def test_solve_for_positions_closed_form(tmp_path):
+    """ARW only, one gyro, level, worst heading (ψ' = 45°), target t, τ per turn:
+    2 positions σ = √2·N/(W·√(T − τ)) ⇒ T* = τ + 2(N/(W t))²; 0,180,180,0: T* = 2τ + 2(N/(W t))²;
+    4 positions σ = N/(W·√((T − 3τ)/2)) at every heading ⇒ T* = 3τ + 2(N/(W t))²;
+    one position (no bias here): T* = 2(N/(W t))². Without a bias the turns only cost time,
+    so the best is 1."""
+    from gyroreq.analyses.reporting import build_report
+    from gyroreq.inputs.spec import load_spec
+
+    path = tmp_path / "noise.yaml"
+    path.write_text(NOISE_ONLY, encoding="utf-8")
+    spec = load_spec(path)
+    doc = build_report(spec, solve_for="alignment.positions").document["procedures"]
+    rows = {r["procedure"]["name"]: r for r in doc["rows"]}
+    n = 0.01 * DEG / 60
+    w = spec.op.horizontal_earth_rate
+    core = 2 * (n / (w * 3 * DEG / 60)) ** 2
+    tau = 15.0
+    expected = {"1": core, "2": tau + core, "2-symmetric": 2 * tau + core, "4": 3 * tau + core}
+    for name, t_star in expected.items():
+        assert rows[name]["readiness_s"] == pytest.approx(t_star, rel=1e-6), name
+    assert doc["best"] == "1" and doc["spec"] == "2"
+
+
+def test_bias_makes_indexing_win_and_the_report_shows_it(tmp_path):
+    """With a 1 deg/h run-to-run bias one position never reaches 3′ (ΔA ≥ b/(W sin A_y));
+    two positions cancel it, so the best procedure is an indexed one, and every format says so."""
+    from gyroreq.cli import main
+
+    path = tmp_path / "fog.yaml"
+    path.write_text(NOISE_ONLY.replace("{random_walk: 0.01 deg/sqrt(h)}",
+                                       "{random_walk: 0.01 deg/sqrt(h), bias_repeatability: 1 deg/h}"),
+                    encoding="utf-8")
+    out = tmp_path / "r.json"
+    main(["report", str(path), "--solve-for", "alignment.positions", "-o", str(out)])
+    import json
+
+    doc = json.loads(out.read_text(encoding="utf-8"))
+    rows = {r["procedure"]["name"]: r for r in doc["procedures"]["rows"]}
+    assert rows["1"]["feasible"] is False
+    w = doc["operating_point"]["earth_rate_radps"] * math.cos(LAT)
+    bias = 1 * DEG_H
+    limit = bias / (w * math.sin(math.pi / 4)) / (DEG / 60)  # b/(W sin A_y) at ψ' = 45°
+    assert rows["1"]["limit_arcmin"] == pytest.approx(limit, rel=1e-6)
+    assert doc["procedures"]["best"] == "2"
+    tol = {t["id"]: t for t in doc["procedures"]["tolerances"]}
+    assert tol["gyro.bias_repeatability"]["unbounded"] == [False, True, True, True, True]
+    md = tmp_path / "r.md"
+    main(["report", str(path), "--solve-for", "alignment.positions", "-o", str(md)])
+    text = md.read_text(encoding="utf-8")
+    assert "Procedure: 2 positions (0°, 180°), 1 turn(s) of 15 s" in text
+    assert "Shortest readiness time: procedure 2." in text and "∞ (cancels)" in text
+    html = tmp_path / "r.html"
+    main(["report", str(path), "--solve-for", "alignment.positions", "-o", str(html)])
+    page = html.read_text(encoding="utf-8")
+    assert page.count("<svg") == 4 and 'id="plot-procedures"' in page and 'id="procedures"' in page
+
+
+def test_noise_study_refuses_a_multi_position_spec(tmp_path, capsys):
+    from conftest import one_line
+
+    from gyroreq.cli import main
+
+    path = tmp_path / "fog.yaml"
+    path.write_text(NOISE_ONLY, encoding="utf-8")
+    assert main(["simulate", str(path), "--runs", "10", "--noise-study"]) == 2
+    line = one_line(capsys)
+    assert "alignment.positions" in line and "one-position" in line
+
+
+# --------------------------------------------------------------------------- compare
+
+COMPARE_SPEC = """gyroreq: 1
+name: north finding at 45 N
+site: {latitude: 45 deg}
+alignment: {time: 10 min, index_time: 10 s, configuration: CONFIG, heading: 30 deg}
+requirement: {azimuth: 3 arcmin}
+candidates: ["catalogue:honeywell-hg1700", "catalogue:honeywell-hg9900", "catalogue:emcore-dsp-1760"]
+"""
+
+
+@pytest.mark.parametrize("configuration", ["three-axis", "single-axis"])
+def test_compare_under_procedures_matches_the_report_of_each(tmp_path, configuration):
+    """Each candidate's total under each procedure equals `report --sensors` of that procedure
+    (two independent paths: the comparison and the budget), and the ranking is by best margin."""
+    import json
+
+    from gyroreq.cli import main
+
+    spec = tmp_path / "spec.yaml"
+    spec.write_text(COMPARE_SPEC.replace("CONFIG", configuration), encoding="utf-8")
+    out = tmp_path / "c.json"
+    main(["compare", str(spec), "--procedures", "1,2,4", "-o", str(out)])
+    doc = json.loads(out.read_text(encoding="utf-8"))["procedures"]
+    assert doc["names"] == ["1", "2", "4"]
+    names = {"Honeywell HG9900": "honeywell-hg9900", "EMCORE (formerly KVH Industries) DSP-1760":
+             "emcore-dsp-1760", "Honeywell HG1700 (higher-end variants)": "honeywell-hg1700"}
+    margins = []
+    for cand in doc["ranking"]:
+        sheet = names[cand["name"]]
+        for k, name in enumerate(doc["names"]):
+            variant = tmp_path / f"{sheet}-{name}.yaml"
+            variant.write_text(COMPARE_SPEC.replace("CONFIG", configuration).replace(
+                "index_time: 10 s", f"index_time: 10 s, positions: {name}"), encoding="utf-8")
+            rep = tmp_path / f"{sheet}-{name}.json"
+            main(["report", str(variant), "--sensors", f"catalogue:{sheet}", "-o", str(rep)])
+            budget = json.loads(rep.read_text(encoding="utf-8"))
+            assert cand["rows"][k]["total_arcmin"] == pytest.approx(
+                budget["total"]["rss_arcmin"], rel=1e-9), (cand["name"], name)
+        best = min(range(3), key=lambda k: (-cand["rows"][k]["margin_arcmin"],
+                                            cand["rows"][k]["readiness_s"] or math.inf))
+        assert cand["best"] == doc["names"][best]
+        margins.append(cand["rows"][best]["margin_arcmin"])
+    assert margins == sorted(margins, reverse=True)
+
+
+def test_compare_procedures_bad_names(tmp_path, capsys):
+    from conftest import one_line
+
+    from gyroreq.cli import main
+
+    spec = tmp_path / "spec.yaml"
+    spec.write_text(COMPARE_SPEC.replace("CONFIG", "three-axis"), encoding="utf-8")
+    for bad in ("1,3", "", "two"):
+        assert main(["compare", str(spec), "--procedures", bad]) == 2
+        line = one_line(capsys)
+        assert "--procedures" in line and "expected procedure names" in line

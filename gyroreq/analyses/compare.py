@@ -283,7 +283,10 @@ def readiness_time(ops: Sequence[OperatingPoint], options: ModelOptions, values_
         return worst
 
     exact = all(law is not None for law in laws)
-    found, _, _ = shortest_time(total, target, *READINESS_RANGE_S, rtol=1e-12 if exact else 1e-6)
+    turning = max(op.procedure.turns * op.procedure.index_time for op in ops)
+    low = max(READINESS_RANGE_S[0], turning + 1e-3)  # the turns leave no dwell before
+    found, _, _ = shortest_time(total, target, low, READINESS_RANGE_S[1],
+                                rtol=1e-12 if exact else 1e-6)
     return found
 
 

@@ -6,12 +6,13 @@ A use case over the model: at each grid point the sensitivities are re-evaluated
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from gyroreq.model import ModelDomainError, ModelOptions, OperatingPoint, sensitivities
 from gyroreq.model.combination import combine_rss, contributions
+from gyroreq.model.procedure import named_procedure
 from gyroreq.numbers import ARCMIN
 from gyroreq.terms import TERM_IDS
 
@@ -71,7 +72,9 @@ def time_curve(op: OperatingPoint, options: ModelOptions, values_si: np.ndarray,
                times_s: np.ndarray | None = None) -> Curve:
     """ΔA against the alignment time T (default: 30 s … 4·T, log-spaced, 60 points)."""
     if times_s is None:
-        times_s = np.geomspace(30.0, max(4 * op.alignment_time, 120.0), 60)
+        turning = op.procedure.turns * op.procedure.index_time  # the turns leave no dwell below
+        start = max(30.0, 1.05 * turning + 1.0)
+        times_s = np.geomspace(start, max(4 * op.alignment_time, 4 * start), 60)
     times = np.asarray(times_s, dtype=float)
     return _curve(op, options, values_si, "alignment_time", times, times, "s")
 
@@ -85,9 +88,48 @@ def latitude_curve(op: OperatingPoint, options: ModelOptions, values_si: np.ndar
     return _curve(op, options, values_si, "latitude", np.radians(degrees), degrees, "deg")
 
 
+PROCEDURE_CURVES: tuple[str, ...] = ("1", "2", "4")
+"""The procedures drawn against dwell time."""
+
+
+def procedure_curves(op: OperatingPoint, options: ModelOptions, values_si: np.ndarray,
+                     dwells_s: np.ndarray | None = None) -> dict[str, object]:
+    """Total ΔA (RSS, arcmin) against the dwell time per position, for 1, 2 and 4 positions.
+
+    Each procedure at dwell T_d runs for T = P·T_d + n_t·τ_i (the spec's time per turn);
+    default dwells 10 s … 4× the spec's longest dwell, log-spaced, 40 points. A procedure the
+    spec's configuration cannot use is left out.
+    """
+    from gyroreq.model.dwells import single_axis_mode
+
+    longest = op.alignment_time
+    dwells = np.geomspace(10.0, max(4 * longest, 40.0), 40) if dwells_s is None \
+        else np.asarray(dwells_s, dtype=float)
+    totals: dict[str, list[float]] = {}
+    times: dict[str, list[float]] = {}
+    for name in PROCEDURE_CURVES:
+        procedure = replace(named_procedure(name), index_time=op.procedure.index_time)
+        if op.configuration == "single-axis":
+            try:
+                single_axis_mode(procedure)
+            except ValueError:
+                continue
+        t = procedure.positions * dwells + procedure.turns * procedure.index_time
+        variant = op.with_(procedure=procedure)
+        errors = errors_along(variant, options, values_si, "alignment_time", t) / ARCMIN
+        totals[name] = np.asarray(combine_rss(errors, axis=1)).tolist()
+        times[name] = t.tolist()
+    return {"x": dwells.tolist(), "x_unit": "s", "totals_rss_arcmin": totals,
+            "alignment_time_s": times}
+
+
 def curves_document(op: OperatingPoint, options: ModelOptions,
                     values_si: np.ndarray) -> dict[str, object]:
-    """The ``curves`` object of the report document: ΔA(T) and ΔA(φ)."""
-    return {"alignment_time": {**time_curve(op, options, values_si).to_document(),
-                               "noise_terms": list(NOISE_TERMS)},
-            "latitude": latitude_curve(op, options, values_si).to_document()}
+    """The ``curves`` object of the report document: ΔA(T), ΔA(φ) and, for the strict model,
+    ΔA against dwell time per procedure."""
+    out: dict[str, object] = {"alignment_time": {**time_curve(op, options, values_si).to_document(),
+                                                 "noise_terms": list(NOISE_TERMS)},
+                              "latitude": latitude_curve(op, options, values_si).to_document()}
+    if options.form == "strict" and options.in_run_weight is None:
+        out["procedures"] = procedure_curves(op, options, values_si)
+    return out

@@ -15,8 +15,9 @@ from gyroreq.inputs.spec import Spec
 if TYPE_CHECKING:
     from gyroreq.solve.inverse import InverseResult, Readiness
 
-SOLVE_FOR = ("alignment.time",)
-"""What ``--solve-for`` can solve for: the readiness time."""
+SOLVE_FOR = ("alignment.time", "alignment.positions")
+"""What ``--solve-for`` can solve for: the readiness time, and the procedure with the
+shortest readiness time."""
 
 
 @dataclass(frozen=True)
@@ -59,8 +60,11 @@ def build_report(spec: Spec, *, with_curves: bool = False, with_allocation: bool
 
         if solve_for not in SOLVE_FOR:
             raise ValueError(f"cannot solve for {solve_for!r}; expected one of {SOLVE_FOR}")
-        readiness = solve_readiness(spec)
-        document["readiness"] = readiness_document(readiness)
+        if solve_for == "alignment.time":
+            readiness = solve_readiness(spec)
+            document["readiness"] = readiness_document(readiness)
+    if solve_for == "alignment.positions" or (spec.op.procedure.indexed and spec.requirement):
+        document["procedures"] = _procedures(spec, design=solve_for == "alignment.positions")
     from gyroreq.analyses.reference import reference_columns
     from gyroreq.report.document import attach_reference
 
@@ -70,6 +74,30 @@ def build_report(spec: Spec, *, with_curves: bool = False, with_allocation: bool
 
         document["curves"] = curves_document(spec.op, spec.options, spec.values_si())
     return Report(document=document, budget=result, inverse=inverse, readiness=readiness)
+
+
+def _procedures(spec: Spec, *, design: bool) -> dict[str, Any]:
+    """The ``procedures`` section: the readiness (``design``: of every candidate, and the
+    best) and balanced tolerances of other procedures for the same spec."""
+    from gyroreq.errors import InputError
+    from gyroreq.report.allocation_document import procedures_document
+    from gyroreq.solve.procedures import (
+        DESIGN_CANDIDATES,
+        SIDE_BY_SIDE,
+        assess_procedures,
+        best_procedure,
+    )
+
+    if design and (spec.requirement is None or not spec.sensors):
+        raise InputError("--solve-for alignment.positions needs a requirement and sensor values "
+                         "(the procedure with the shortest readiness time for them)",
+                         file=spec.file, field="requirement" if spec.requirement is None
+                         else "sensors")
+    names = DESIGN_CANDIDATES if design else SIDE_BY_SIDE
+    options = assess_procedures(spec, names, readiness=bool(spec.sensors),
+                                allocation=spec.requirement is not None)
+    best = best_procedure(options) if design else None
+    return procedures_document(options, spec.op.alignment_time, spec.op.procedure.name, best)
 
 
 def needs_curves(fmt: str, template: object = None) -> bool:

@@ -7,7 +7,7 @@ and the package's own alignment algorithm (:mod:`gyroreq.model.alignment`, the
 estimator :func:`gyroreq.model.estimator` of the caller's :class:`ModelOptions`:
 ``atan2`` or ``arcsin-arccos``) computes the azimuth. The azimuth error is the
 estimate minus the true heading (three-axis) or the true azimuth of the sensing
-axis (single-axis).
+axis (single-axis; the case heading for one gyro turned to three or more directions).
 
 Physics, one small function each:
 
@@ -23,7 +23,16 @@ Physics, one small function each:
   noise of density R (VRW): :func:`mean_output` and :func:`cumulative_output`;
 * quantisation of the *cumulative* integral with pulse μ (or q) from a random
   initial phase φ0: N(t) = floor((θ(t) + φ0)/μ): :func:`quantized_increments`;
-* averaging over T and the alignment algorithm: :func:`simulate_runs`.
+* averaging over T and the alignment algorithm: :func:`simulate_runs`;
+* a multi-position procedure (``op.procedure.indexed``, docs/model.md "Multi-position
+  alignment" and :mod:`gyroreq.model.dwells`): one continuous record from turn-on, the unit
+  turned about the case z axis between dwells, the samples of each turn discarded, each
+  dwell averaged by its own counter readings, the dwells demodulated with the commanded
+  angles and the procedure's estimator run: :func:`simulate_indexed_runs`. The drifts and
+  bias walks run on through the turns (the walks' state is carried from dwell to dwell,
+  :func:`dwell_output`), the turntable's errors (``indexing.angle_error`` per stop,
+  ``indexing.repeatability`` per turn and axis) are drawn per run (:class:`TurnErrors`).
+  One position is simulated exactly as before: no extra draw, the same arithmetic.
 
 The Wiener processes are sampled exactly at the sample instants (the pair of a
 Wiener increment and its integral over a sample is drawn jointly), so no result
@@ -51,6 +60,7 @@ import numpy as np
 
 from gyroreq.analyses import confidence
 from gyroreq.model import ModelOptions, OperatingPoint, alignment, estimator, strict
+from gyroreq.model.dwells import demodulation
 from gyroreq.model.operating_point import (
     IN_RUN_WEIGHTS,
     Algorithm,
@@ -59,6 +69,7 @@ from gyroreq.model.operating_point import (
     ModelDomainError,
     check_single_axis_heading,
 )
+from gyroreq.model.procedure import ONE_POSITION, Procedure
 from gyroreq.terms import N_TERMS, TERM_BY_ID, TERM_IDS, term_index
 
 if TYPE_CHECKING:
@@ -161,8 +172,13 @@ def g_sensitivity_components(configuration: Configuration) -> tuple[tuple[int, i
 
 
 def is_characteristic(term_id: str) -> bool:
-    """True for the terms used as written, not drawn per run: pulse values and noise densities."""
-    return TERM_BY_ID[term_id].nature in ("quantization", "random")
+    """True for the terms used as written, not drawn per run: pulse values and noise densities.
+
+    The turntable's terms are drawn (``indexing.angle_error`` per stop, although its nature
+    is ``random``, and ``indexing.repeatability`` per turn and axis).
+    """
+    term = TERM_BY_ID[term_id]
+    return term.group != "indexing" and term.nature in ("quantization", "random")
 
 
 @dataclass(frozen=True)
@@ -217,11 +233,50 @@ class TriadErrors:
 
 
 @dataclass(frozen=True)
+class TurnErrors:
+    """The turntable's errors in every run of a multi-position procedure (leading axis: runs).
+
+    ``angle[:, j]`` is ε_j (rad), the angle error of the stop after turn j + 1: the sensor
+    stops at β_p + ε_j instead of the commanded β_p (the first stop, before any turn, has
+    none). ``step[:, j, k]`` is Δ_jk (rad/s), the gyro bias step of axis k at turn j + 1,
+    kept to the end (docs/model.md, "Multi-position alignment"; the terms
+    ``indexing.angle_error`` and ``indexing.repeatability``, time laws ``stop`` and ``turn``).
+    """
+
+    angle: np.ndarray
+    step: np.ndarray
+
+    @classmethod
+    def zeros(cls, runs: int, turns: int) -> TurnErrors:
+        return cls(np.zeros((runs, turns)), np.zeros((runs, turns, 3)))
+
+    @property
+    def turns(self) -> int:
+        return int(self.angle.shape[1])
+
+    def stop_angle(self, stop: int) -> np.ndarray | float:
+        """ε of stop ``stop`` (0: the start, no error), per run."""
+        return 0.0 if stop == 0 else self.angle[:, stop - 1]
+
+    def bias_steps(self, stop: int) -> np.ndarray:
+        """Σ_{j < stop} Δ_j: the gyro bias gained by the turns before stop ``stop``, (runs, 3)."""
+        return self.step[:, :stop, :].sum(axis=1)
+
+
+@dataclass(frozen=True)
 class RunErrors:
-    """Gyro and accelerometer errors of a batch of runs."""
+    """Gyro and accelerometer errors of a batch of runs.
+
+    ``turntable``: the turntable's errors of a multi-position procedure (None: none).
+    ``dwell_phase``: (runs, P − 1, 2, 3), the quantiser phases (fractions of a pulse, gyro
+    then accelerometer) at the start of dwells 2 … P; None: every dwell starts at the
+    triad's ``phase`` (see :func:`simulate_indexed_runs`).
+    """
 
     gyro: TriadErrors
     accel: TriadErrors
+    turntable: TurnErrors | None = None
+    dwell_phase: np.ndarray | None = None
 
     @classmethod
     def zeros(cls, runs: int, in_run: InRunLaw = "ramp") -> RunErrors:
@@ -237,7 +292,8 @@ class RunErrors:
 
     def with_phases(self, gyro_phase: np.ndarray, accel_phase: np.ndarray) -> RunErrors:
         """The same errors with the quantisers' initial phases set."""
-        return RunErrors(replace(self.gyro, phase=gyro_phase), replace(self.accel, phase=accel_phase))
+        return replace(self, gyro=replace(self.gyro, phase=gyro_phase),
+                       accel=replace(self.accel, phase=accel_phase))
 
     def with_term(self, term_id: str, value: np.ndarray | float,
                   configuration: Configuration) -> RunErrors:
@@ -246,10 +302,13 @@ class RunErrors:
         ``value``: per-component values, shape (runs, n_components(term_id)), for the
         per-run terms (bias, in-run bias, scale factor: one per sensor axis;
         misalignment: one per skew of :func:`skews`; g-sensitivity: one per k_ij of
-        :func:`g_sensitivity_components`); a scalar for the characteristics (pulse
-        values and noise densities, :func:`is_characteristic`).
+        :func:`g_sensitivity_components`; indexing angle error: one per turn; indexing
+        repeatability: one per turn and sensor axis, turn-major); a scalar for the
+        characteristics (pulse values and noise densities, :func:`is_characteristic`).
         """
         sensor, kind = term_id.split(".", 1)
+        if sensor == "indexing":
+            return self._with_turn_term(kind, np.asarray(value, dtype=float), configuration)
         triad: TriadErrors = getattr(self, sensor)
         if kind == "quantization":
             triad = replace(triad, pulse=float(value))
@@ -271,12 +330,34 @@ class RunErrors:
             arr = getattr(triad, name).copy()
             arr[:, list(sensor_axes(configuration))] = np.asarray(value)
             triad = replace(triad, **{name: arr})
-        return replace(self, **{sensor: triad})
+        return replace(self, gyro=triad) if sensor == "gyro" else replace(self, accel=triad)
+
+    def _with_turn_term(self, kind: str, value: np.ndarray, configuration: Configuration) -> RunErrors:
+        axes = list(sensor_axes(configuration))
+        turns = value.shape[1] if kind == "angle_error" else value.shape[1] // len(axes)
+        table = self.turntable or TurnErrors.zeros(self.runs, turns)
+        if table.turns != turns:
+            raise ValueError(f"expected values for {table.turns} turn(s), got {turns}")
+        if kind == "angle_error":
+            table = replace(table, angle=value.copy())
+        else:
+            step = table.step.copy()
+            step[:, :, axes] = value.reshape(self.runs, turns, len(axes))
+            table = replace(table, step=step)
+        return replace(self, turntable=table)
 
 
-def n_components(term_id: str, configuration: Configuration) -> int:
-    """How many independent per-run values a term has (0: a characteristic, not drawn)."""
+def n_components(term_id: str, configuration: Configuration,
+                 procedure: Procedure = ONE_POSITION) -> int:
+    """How many independent per-run values a term has (0: a characteristic, not drawn).
+
+    The turntable's terms have one value per turn of ``procedure`` (angle error: ε per stop
+    after a turn) or per turn and gyro axis (repeatability); none without a turn.
+    """
     sensor, kind = term_id.split(".", 1)
+    if sensor == "indexing":
+        per_turn = 1 if kind == "angle_error" else len(sensor_axes(configuration))
+        return procedure.turns * per_turn
     if is_characteristic(term_id):
         return 0
     if kind == "misalignment":
@@ -335,7 +416,8 @@ def mean_output(triad: TriadErrors, truth: np.ndarray, axis: int,
 def cumulative_output(grid: TimeGrid, mean: np.ndarray, slope: np.ndarray, noise_density: float,
                       readout_sigma: float, generators: Sequence[np.random.Generator] | None,
                       work: np.ndarray | None = None, *,
-                      walk_density: np.ndarray | float = 0.0) -> np.ndarray:
+                      walk_density: np.ndarray | float = 0.0,
+                      walk_end: np.ndarray | None = None) -> np.ndarray:
     """θ(t_n) = ∫₀ᵗ ω̃ dt + e_n for every run: shape (runs, samples + 1).
 
     ω̃(t) = mean + slope·t + R·n(t) + Q·B(t), n white (unit density), B a unit
@@ -346,7 +428,9 @@ def cumulative_output(grid: TimeGrid, mean: np.ndarray, slope: np.ndarray, noise
     exact at the sample instants at any rate. All per run from ``generators``, in
     the order white noise, bias walk, read-out. e_n is white read-out noise of σ
     ``readout_sigma`` (the noise study's LG output noise). ``work``: an optional
-    (runs, samples) scratch array.
+    (runs, samples) scratch array. ``walk_end``: an optional (runs,) array that receives
+    B(t_N), the unit Wiener process at the end of the grid (left as is without a walk), so
+    that a caller can carry the walk on (:func:`dwell_output`).
     """
     t = grid.times
     runs = mean.shape[0]
@@ -366,6 +450,8 @@ def cumulative_output(grid: TimeGrid, mean: np.ndarray, slope: np.ndarray, noise
             out[:, 1:] += buf
         if has_walk:
             out[:, 1:] += walk[:, None] * _integrated_wiener(grid, generators, buf)
+            if walk_end is not None:
+                walk_end[:] = buf[:, -1]  # _integrated_wiener leaves B(t_1) … B(t_N) in buf
         if readout_sigma > 0:
             for row, gen in zip(out, generators, strict=True):
                 row += readout_sigma * gen.standard_normal(grid.samples + 1)
@@ -473,9 +559,13 @@ def simulate_runs(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray, error
     only when some noise density is non-zero. The estimator is
     :func:`gyroreq.model.estimator` of ``options`` (default :class:`ModelOptions`:
     ``atan2`` three-axis, ``arcsin-arccos`` single-axis). The in-run law is the one
-    carried by ``errors`` (:meth:`RunErrors.zeros`).
+    carried by ``errors`` (:meth:`RunErrors.zeros`). A multi-position procedure
+    (``op.procedure.indexed``) is simulated by :func:`simulate_indexed_runs` on its own
+    dwell grid (``grid`` is then not used).
     """
     options = ModelOptions() if options is None else options
+    if op.procedure.indexed:
+        return simulate_indexed_runs(op, pitch, roll, errors, rate_hz, generators, options)
     grid = grid or TimeGrid.for_duration(op.alignment_time, rate_hz)
     pitch, roll = np.asarray(pitch, float), np.asarray(roll, float)
     rate_true, force_true = true_outputs(op, pitch, roll)
@@ -496,6 +586,207 @@ def simulate_runs(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray, error
 def simulated_heading(op: OperatingPoint) -> float:
     """The heading simulated: the given one, or A = 45° (ψ' = 45°) for "worst"."""
     return math.pi / 4 if op.heading is None else op.heading
+
+
+# --------------------------------------------------------------------------- multi-position procedures
+
+@dataclass(frozen=True)
+class DwellSchedule:
+    """The dwells of a procedure as simulated: every dwell on one sample grid, turns as gaps.
+
+    The dwell T_d = (T − n_t·τ_i)/P (:meth:`Procedure.dwell`) is rounded to whole samples
+    (``grid``, T_d' = ``grid.duration``); a turn keeps its time τ_i, so the record simulated
+    lasts ``total`` = P·T_d' + n_t·τ_i from turn-on. ``starts``: the start of each dwell
+    (:meth:`Procedure.intervals` at ``total``); ``gaps``: the time from the end of dwell p
+    to the start of dwell p + 1 (τ_i after a turn, 0 between dwells at the same angle).
+    """
+
+    procedure: Procedure
+    grid: TimeGrid
+    starts: tuple[float, ...]
+    gaps: tuple[float, ...]
+    total: float
+
+    @classmethod
+    def of(cls, procedure: Procedure, total_time: float, rate_hz: float) -> DwellSchedule:
+        """The schedule of ``procedure`` over ``total_time`` s (turns included) at ``rate_hz``."""
+        dwell = procedure.dwell(total_time)
+        if not dwell > 0:
+            raise SimulationInputError(
+                f"the {procedure.turns} turn(s) of {procedure.index_time:g} s leave no dwell in "
+                f"{total_time:g} s", "alignment.index_time")
+        grid = TimeGrid.for_duration(dwell, rate_hz)
+        total = procedure.positions * grid.duration + procedure.turns * procedure.index_time
+        intervals = procedure.intervals(total)
+        gaps = tuple(intervals[q + 1][0] - intervals[q][1] for q in range(len(intervals) - 1))
+        return cls(procedure, grid, tuple(a for a, _ in intervals), gaps, total)
+
+    @property
+    def dwell(self) -> float:
+        """T_d' (s), the time each dwell averages."""
+        return self.grid.duration
+
+    @property
+    def samples(self) -> int:
+        """Samples averaged per run and channel, all dwells together."""
+        return self.procedure.positions * self.grid.samples
+
+
+def dwell_truths(rate_case: np.ndarray, force_case: np.ndarray,
+                 angle: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
+    """Error-free body-frame ω_b and f_b of a dwell at turntable angle β (per run or one).
+
+    The unit turned by β about the case z axis reads v_b = R_z(β)ᵀ·v_c of the case-frame
+    truths v_c (:func:`true_outputs` at the case attitude); β is the commanded angle plus
+    the stop's angle error, applied exactly, not linearised (docs/model.md,
+    "Multi-position alignment"; :meth:`gyroreq.model.strict.Linearization.at_position`).
+    """
+    runs = rate_case.shape[0]
+    rz = alignment.rot_z(np.broadcast_to(np.asarray(angle, dtype=float), (runs,)))
+    return np.einsum("rj,rjk->rk", rate_case, rz), np.einsum("rj,rjk->rk", force_case, rz)
+
+
+def dwell_output(grid: TimeGrid, triad: TriadErrors, truth: np.ndarray, axis: int, *, start: float,
+                 total: float, walk: np.ndarray, phase: np.ndarray,
+                 generators: Sequence[np.random.Generator] | None, work: np.ndarray | None = None,
+                 force: np.ndarray | None = None,
+                 extra_bias: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Mean output of one sensor over a dwell [a, a + T_d], and its bias walk at the dwell's end.
+
+    The processes run from turn-on (t = 0) through the dwells and turns. With local time
+    s = t − a, the output ω̃ = m + slope·t + R·n(t) + Q·B(t) (:func:`cumulative_output`;
+    m from :func:`mean_output` at the dwell's body-frame ``truth`` plus ``extra_bias``,
+    slope = d/T under ``ramp`` with T = ``total``, Q = the bias walk density at T) integrates
+    over the dwell to
+
+        θ(s) = (m + slope·a + Q·B(a))·s + slope·s²/2 + R·W_a(s) + Q·∫₀ˢ B_a,
+
+    B_a(s) = B(a + s) − B(a) and W_a a Wiener process and white-noise integral restarted at
+    a (independent increments), so the dwell is :func:`cumulative_output` with the mean
+    m + slope·a + Q·B(a), and B(a + T_d) = B(a) + B_a(T_d). The ramp's dwell mean is thus
+    d·t̄/T (t̄ the dwell's mid-time), the white-noise means are independent per dwell and
+    the walk is correlated from turn-on: the time laws of :func:`gyroreq.model.dwells.time_factors`.
+    The mean is the count difference over the dwell / T_d (counter read at its start and
+    end; ``phase`` the counter's phase at the start, in pulses).
+
+    ``walk``: B(a) per run (the unit Wiener process of the bias walk); returns the mean
+    (runs,) and B(a + T_d).
+    """
+    runs = triad.runs
+    slope = triad.drift[:, axis] / total if triad.drift_law == "ramp" else np.zeros(runs)
+    density = triad.bias_walk_density(total)[:, axis]
+    mean = mean_output(triad, truth, axis, force) + slope * start + density * walk
+    if extra_bias is not None:
+        mean = mean + extra_bias
+    walk_step = np.zeros(runs)
+    cumulative = cumulative_output(grid, mean, slope, triad.noise_density, triad.readout_sigma,
+                                   generators, work, walk_density=density, walk_end=walk_step)
+    inc = quantized_increments(cumulative, triad.pulse, phase, out=work)
+    return inc.sum(axis=1) / grid.duration, walk + walk_step
+
+
+def demodulate(procedure: Procedure, configuration: Configuration, means: np.ndarray) -> np.ndarray:
+    """Case-frame mean outputs Σ_p D_p·m_p from the body-frame dwell means m_p (runs, P, 3).
+
+    D_p from :func:`gyroreq.model.dwells.demodulation` with the *commanded* angles (the
+    estimator does not know the stops' angle errors): three-axis R_z(β_p)/P; one gyro the
+    least-squares horizontal components (docs/model.md, "Multi-position alignment").
+    """
+    return np.einsum("pij,rpj->ri", demodulation(procedure, configuration), means)
+
+
+def estimate_case_azimuth(op: OperatingPoint, rate: np.ndarray, force: np.ndarray,
+                          east_half: np.ndarray | bool = True,
+                          algorithm: Algorithm = "arcsin-arccos") -> np.ndarray:
+    """The procedure's estimator on demodulated case-frame means (shape (..., 3)).
+
+    One gyro turned to three or more directions (:func:`gyroreq.model.strict.indexed_full`):
+    :func:`alignment.azimuth_single_axis_indexed` on the case x, y components, the case
+    heading; otherwise :func:`estimate_azimuth` (three-axis: ``algorithm``; one gyro at 0°
+    and 180°: the single-axis estimator on the bias-free y component).
+    """
+    if strict.indexed_full(op):
+        return alignment.azimuth_single_axis_indexed(rate[..., :2], force[..., :2], op.gravity,
+                                                     op.vertical_earth_rate)
+    return estimate_azimuth(op, rate, force, east_half, algorithm)
+
+
+def true_case_azimuth(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray) -> np.ndarray:
+    """What :func:`estimate_case_azimuth` estimates: the case heading, or the case y axis' azimuth."""
+    if strict.indexed_full(op):
+        return np.full(np.shape(pitch), simulated_heading(op))
+    return true_azimuth(op, pitch, roll)
+
+
+def simulate_indexed_runs(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray,
+                          errors: RunErrors, rate_hz: float,
+                          generators: Sequence[np.random.Generator] | None = None,
+                          options: ModelOptions | None = None,
+                          schedule: DwellSchedule | None = None) -> np.ndarray:
+    """Azimuth error (rad, wrapped) of each run of a multi-position procedure ``op.procedure``.
+
+    One continuous record of T = ``op.alignment_time`` from turn-on (:class:`DwellSchedule`):
+    at dwell p the unit stands at β_p + ε (ε the stop's angle error, none at the first stop)
+    and reads the body-frame truths of :func:`dwell_truths`; the instrument-frame errors
+    (bias, scale factor, skews, g-sensitivity, in-run change) act on those truths as in one
+    position, plus the gyro bias steps of the turns so far (``indexing.repeatability``). The
+    in-run ramp runs over T, the bias walks from turn-on through the turns (over a turn of
+    τ_i the unit walk moves by √τ_i·z, z a unit normal per sensor axis), the white noise is
+    independent per dwell; the samples of a turn are discarded (:func:`dwell_output`). Each
+    dwell's counter starts at its own phase (``errors.dwell_phase``; :func:`monte_carlo` draws
+    them independent and uniform: the turn moves every counter by an amount not known to a
+    pulse, so the pulse-count errors of the dwells are independent, the time law ``pulse``).
+    The dwell means are demodulated with the commanded angles (:func:`demodulate`) and the
+    procedure's estimator is run (:func:`estimate_case_azimuth`); the error is against
+    :func:`true_case_azimuth`.
+
+    Per run, ``generators`` are drawn in the order: the walks' turn increments
+    ((P − 1, 2, 3) normals, only when a walk exists), then dwell by dwell, gyro then
+    accelerometer, axis by axis, as :func:`cumulative_output`.
+    """
+    options = ModelOptions() if options is None else options
+    procedure = op.procedure
+    schedule = schedule or DwellSchedule.of(procedure, op.alignment_time, rate_hz)
+    grid = schedule.grid
+    pitch, roll = np.asarray(pitch, float), np.asarray(roll, float)
+    rate_case, force_case = true_outputs(op, pitch, roll)
+    runs = errors.runs
+    table = errors.turntable or TurnErrors.zeros(runs, procedure.turns)
+    if table.turns != procedure.turns:
+        raise ValueError(f"expected turntable errors for {procedure.turns} turn(s), got {table.turns}")
+    triads = (errors.gyro, errors.accel)
+    walking = any(np.any(t.bias_walk_density(schedule.total) > 0) for t in triads)
+    turn_steps = _turn_walk_steps(generators, procedure.positions - 1) if walking else None
+    walk = np.zeros((runs, 2, 3))          # B(t) of each sensor axis' unit bias walk
+    means = np.zeros((runs, procedure.positions, 2, 3))
+    work = np.empty((runs, grid.samples))
+    for p, stop in enumerate(procedure.stops()):
+        rate_b, force_b = dwell_truths(rate_case, force_case,
+                                       procedure.angles[p] + table.stop_angle(stop))
+        steps = table.bias_steps(stop)
+        for s, (triad, truth) in enumerate(zip(triads, (rate_b, force_b), strict=True)):
+            for axis in sensor_axes(op.configuration):
+                phase = (triad.phase[:, axis] if p == 0 or errors.dwell_phase is None
+                         else errors.dwell_phase[:, p - 1, s, axis])
+                means[:, p, s, axis], walk[:, s, axis] = dwell_output(
+                    grid, triad, truth, axis, start=schedule.starts[p], total=schedule.total,
+                    walk=walk[:, s, axis], phase=phase, generators=generators, work=work,
+                    force=force_b, extra_bias=steps[:, axis] if s == 0 else None)
+        if turn_steps is not None and p + 1 < procedure.positions:
+            walk += math.sqrt(schedule.gaps[p]) * turn_steps[:, p]
+    rate = demodulate(procedure, op.configuration, means[:, :, 0, :])
+    force = demodulate(procedure, op.configuration, means[:, :, 1, :])
+    truth_az = true_case_azimuth(op, pitch, roll)
+    estimate = estimate_case_azimuth(op, rate, force, east_half=truth_az >= 0,
+                                     algorithm=estimator(op, options))
+    return alignment.wrap_angle(estimate - truth_az)
+
+
+def _turn_walk_steps(generators: Sequence[np.random.Generator] | None, gaps: int) -> np.ndarray:
+    """Unit normals (runs, gaps, 2, 3): each bias walk's increment over each gap, per √s."""
+    if generators is None:
+        raise ValueError("noise needs one random generator per run")
+    return np.array([gen.standard_normal((gaps, 2, 3)) for gen in generators]).reshape(-1, gaps, 2, 3)
 
 
 # --------------------------------------------------------------------------- Monte Carlo
@@ -537,21 +828,31 @@ class StandardDraws:
 
     ``normal``/``uniform``: (runs, N_TERMS, MAX_COMPONENTS) standard normal and U(−1, 1);
     ``phase``: (runs, 2, 3) quantiser phases of gyros and accelerometers, U(0, 1);
-    ``tilt_sign``: (runs, 2) signs of pitch and roll.
+    ``tilt_sign``: (runs, 2) signs of pitch and roll. For a multi-position procedure also
+    ``turn_normal``/``turn_uniform``: (runs, 2, 3·n_t) standard normal and U(−1, 1) for the
+    turntable's terms (row 0 the angle error per turn, row 1 the repeatability per turn
+    and axis), and ``dwell_phase``: (runs, P − 1, 2, 3) the quantiser phases at the start of
+    dwells 2 … P, U(0, 1); None without a turn.
     """
 
     normal: np.ndarray
     uniform: np.ndarray
     phase: np.ndarray
     tilt_sign: np.ndarray
+    turn_normal: np.ndarray | None = None
+    turn_uniform: np.ndarray | None = None
+    dwell_phase: np.ndarray | None = None
 
     @classmethod
-    def draw(cls, generators: Sequence[np.random.Generator]) -> StandardDraws:
+    def draw(cls, generators: Sequence[np.random.Generator],
+             procedure: Procedure = ONE_POSITION) -> StandardDraws:
         """Draw each run's numbers from its own generator, always in the same order.
 
         Per run: the normals, then one block of U(0, 1) for the uniform draws, the
         phases and the tilt signs (two generator calls per run: the per-run cost of
-        the Monte Carlo is mostly Python overhead).
+        the Monte Carlo is mostly Python overhead); with turns, then the turntable's
+        normals and one block of U(0, 1) for its uniform draws and the dwells' phases
+        (nothing more is drawn for one position).
         """
         shape = (N_TERMS, MAX_COMPONENTS)
         n_uniform = N_TERMS * MAX_COMPONENTS
@@ -560,25 +861,45 @@ class StandardDraws:
         uniform = (2.0 * unit[:, :n_uniform] - 1.0).reshape(-1, *shape)
         phase = unit[:, n_uniform:n_uniform + 6].reshape(-1, 2, 3)
         sign = np.where(unit[:, n_uniform + 6:] < 0.5, -1.0, 1.0)
-        return cls(normal, uniform, phase, sign)
+        if not procedure.indexed:
+            return cls(normal, uniform, phase, sign)
+        m, later = 3 * procedure.turns, procedure.positions - 1
+        turn_normal = np.array([gen.standard_normal((2, m)) for gen in generators]).reshape(-1, 2, m)
+        turn_unit = np.array([gen.random(2 * m + 6 * later) for gen in generators]).reshape(
+            -1, 2 * m + 6 * later)
+        turn_uniform = (2.0 * turn_unit[:, :2 * m] - 1.0).reshape(-1, 2, m)
+        dwell_phase = turn_unit[:, 2 * m:].reshape(-1, later, 2, 3)
+        return cls(normal, uniform, phase, sign, turn_normal, turn_uniform, dwell_phase)
 
 
 def errors_from_draws(draws: StandardDraws, levels: ErrorLevels, configuration: Configuration,
-                      in_run: InRunLaw = "ramp") -> RunErrors:
+                      in_run: InRunLaw = "ramp", procedure: Procedure = ONE_POSITION) -> RunErrors:
     """Scale standard draws into per-run sensor errors (terms at zero level stay zero).
 
     ``in_run``: the law of the in-run bias change. ``ramp``/``step``: d_k drawn per
     run and axis at the term's level; ``random_walk``: d_k = the term's 1σ (the walk
-    is the random part, drawn in :func:`cumulative_output`).
+    is the random part, drawn in :func:`cumulative_output`). With turns in ``procedure``
+    (``draws`` drawn for it): the turntable's terms per turn (and axis) at their level,
+    and the dwells' quantiser phases; without a turn the turntable's terms are not drawn.
     """
     runs = draws.normal.shape[0]
     errors = RunErrors.zeros(runs, in_run).with_phases(draws.phase[:, 0], draws.phase[:, 1])
+    if draws.dwell_phase is not None:
+        errors = replace(errors, dwell_phase=draws.dwell_phase)
     for i, tid in enumerate(TERM_IDS):
         scale = float(levels.scale[i])
         if scale == 0.0:
             continue
-        k = n_components(tid, configuration)
-        if k == 0:
+        k = n_components(tid, configuration, procedure)
+        if TERM_BY_ID[tid].group == "indexing":
+            if k == 0:
+                continue  # no turn: nothing to draw
+            source = draws.turn_uniform if levels.uniform[i] else draws.turn_normal
+            if source is None:
+                raise ValueError("the draws hold no turntable values: draw them for the procedure")
+            row = 0 if tid == "indexing.angle_error" else 1
+            errors = errors.with_term(tid, scale * source[:, row, :k], configuration)
+        elif k == 0:
             errors = errors.with_term(tid, scale, configuration)
         elif in_run == "random_walk" and tid.endswith(".in_run_bias"):
             errors = errors.with_term(tid, np.full((runs, k), float(levels.one_sigma[i])),
@@ -616,14 +937,18 @@ def monte_carlo(op: OperatingPoint, levels: ErrorLevels, runs: int, seed: int,
     errors drawn, the quantiser phases random, the noise from the run's own
     stream. ``options`` (default :class:`ModelOptions`) give the estimator
     (:func:`gyroreq.model.estimator`) and the in-run law (``options.in_run``; an
-    explicit ``in_run_weight`` is not a law and is not simulated). Runs are
-    processed in chunks of about ``chunk_bytes`` per work array on ``workers``
-    threads (default: the CPU count, at most 4).
+    explicit ``in_run_weight`` is not a law and is not simulated). A multi-position
+    procedure (``op.procedure.indexed``) is simulated by :func:`simulate_indexed_runs`
+    with the turntable's errors and each dwell's quantiser phase drawn per run. Runs are
+    processed in chunks of about ``chunk_bytes`` per work array (one dwell's samples) on
+    ``workers`` threads (default: the CPU count, at most 4).
     """
     options = ModelOptions() if options is None else options
     if runs < 1:
         raise SimulationInputError(f"expected at least 1 run, got {runs}", "runs")
-    grid = TimeGrid.for_duration(op.alignment_time, rate_hz)
+    schedule = (DwellSchedule.of(op.procedure, op.alignment_time, rate_hz)
+                if op.procedure.indexed else None)
+    grid = schedule.grid if schedule else TimeGrid.for_duration(op.alignment_time, rate_hz)
     per_chunk = max(1, min(runs, chunk_bytes // (8 * (grid.samples + 1))))
     bounds = [(a, min(a + per_chunk, runs)) for a in range(0, runs, per_chunk)]
     workers = workers or min(os.cpu_count() or 1, 4)
@@ -632,9 +957,12 @@ def monte_carlo(op: OperatingPoint, levels: ErrorLevels, runs: int, seed: int,
 
     def chunk(bound: tuple[int, int]) -> tuple[tuple[int, int], np.ndarray]:
         gens = run_generators(seed, *bound)
-        draws = StandardDraws.draw(gens)
-        errors = errors_from_draws(draws, levels, op.configuration, options.in_run)
+        draws = StandardDraws.draw(gens, op.procedure)
+        errors = errors_from_draws(draws, levels, op.configuration, options.in_run, op.procedure)
         pitch, roll = draws.tilt_sign[:, 0] * op.max_tilt, draws.tilt_sign[:, 1] * op.max_tilt
+        if schedule is not None:
+            return bound, simulate_indexed_runs(op, pitch, roll, errors, rate_hz, gens, options,
+                                                schedule)
         return bound, simulate_runs(op, pitch, roll, errors, rate_hz, gens, grid, options)
 
     done = 0
@@ -676,6 +1004,14 @@ def expected_sigmas(op: OperatingPoint, levels: ErrorLevels, duration: float,
     r = frac(θ(T)/μ), variance r(1−r); it averages to 1/6 (the strict ``sigma``
     factor 1/√6) when other errors make r random. With ``fixed_end_phase`` (one
     error at a time, no other error) r is known and the exact r(1−r) is used.
+
+    A multi-position procedure (``op.procedure``): ``duration`` is the record's total T
+    (:attr:`DwellSchedule.total`); the strict model applies each term's time law over the
+    dwells and the demodulation (:func:`gyroreq.model.strict.perturbation`), the turntable's
+    terms included (``indexing.angle_error``: ε per stop after a turn, ``stop``;
+    ``indexing.repeatability``: a bias step per turn and axis, ``turn``). Quantisation then
+    has one independent count per dwell and axis (each dwell starts at its own phase), with
+    r_p = frac(θ_p/μ) of the dwell's own true increment under ``fixed_end_phase``.
     """
     op = op.with_(heading=simulated_heading(op), alignment_time=duration)
     model = expectation_options(op, options)
@@ -685,7 +1021,11 @@ def expected_sigmas(op: OperatingPoint, levels: ErrorLevels, duration: float,
     if fixed_end_phase:
         for tid in ("gyro.quantization", "accel.quantization"):
             i = term_index(tid)
-            sens[:, i] = _fixed_phase_quantization(lin, tid, levels.one_sigma[i], duration)
+            if op.procedure.indexed:
+                sens[:, i] = _fixed_phase_quantization_dwells(lin, tid, levels.one_sigma[i],
+                                                              op.procedure.dwell(duration))
+            else:
+                sens[:, i] = _fixed_phase_quantization(lin, tid, levels.one_sigma[i], duration)
     return np.sqrt(np.mean((sens * levels.one_sigma) ** 2, axis=0))
 
 
@@ -710,6 +1050,30 @@ def _fixed_phase_quantization(lin: strict.Linearization, term_id: str, pulse: fl
     ax = list(lin.axes)
     r = np.mod(truth[:, ax] * duration / pulse, 1.0)
     return np.sqrt(np.sum(grad[:, ax] ** 2 * r * (1 - r), axis=1)) / duration
+
+
+def _fixed_phase_quantization_dwells(lin: strict.Linearization, term_id: str, pulse: float,
+                                     dwell: float) -> np.ndarray:
+    """√(Σ_p Σ_k (G·D_p)_k² r_pk(1−r_pk))/T_d per unit pulse at each case, r_pk = frac(θ_pk/pulse).
+
+    Dwell p's count on axis k is wrong by −r_pk or 1 − r_pk pulses (its own start phase),
+    θ_pk = ω_b,k·T_d the true increment at the dwell's body-frame truth R_z(β_p)ᵀ·ω_c; the
+    case-frame mean is Σ_p D_p·m_p, so ∂A/∂m_p = G·D_p (docs/model.md, "Quantisation").
+    """
+    if pulse == 0:
+        return np.zeros(lin.gyro_gradient.shape[0])
+    if lin.demodulation is None:
+        raise ValueError("expected the linearisation of a multi-position procedure")
+    gyro = term_id.startswith("gyro")
+    ax = list(lin.axes)
+    variance = np.zeros(lin.gyro_gradient.shape[0])
+    for p in range(lin.procedure.positions):
+        at = lin.at_position(p)
+        grad = (lin.gyro_gradient if gyro else lin.accel_gradient) @ lin.demodulation[p]
+        truth = at.rate if gyro else at.force
+        r = np.mod(truth[:, ax] * dwell / pulse, 1.0)
+        variance += np.sum(grad[:, ax] ** 2 * r * (1 - r), axis=1)
+    return np.sqrt(variance) / dwell
 
 
 # --------------------------------------------------------------------------- the spec use case
@@ -740,8 +1104,8 @@ class SpecSimulation:
     runs: int
     seed: int
     rate_hz: float
-    samples: int
-    duration: float
+    samples: int                 # per run and channel (all dwells of a procedure)
+    duration: float              # s simulated from turn-on (turns included)
     errors: np.ndarray           # (runs,) rad
     expected_sigma: np.ndarray   # (N_TERMS,) rad, all terms drawn together
     term_errors: dict[str, np.ndarray] | None
@@ -750,6 +1114,7 @@ class SpecSimulation:
     remarks: list[str]
     algorithm: Algorithm = "arcsin-arccos"   # the estimator simulated
     in_run: InRunLaw = "ramp"                # the in-run bias law simulated
+    dwell: float | None = None               # s averaged per dwell (None: one position)
 
     @cached_property
     def distribution(self) -> Distribution:
@@ -873,14 +1238,15 @@ def simulate_spec(spec: Spec, runs: int, seed: int, rate_hz: float | None = None
     try:
         if isinstance(runs, bool) or int(runs) != runs or runs < 1:
             raise SimulationInputError(f"expected a positive whole number of runs, got {runs!r}", "runs")
-        if spec.op.procedure.indexed:
-            raise SimulationInputError("the time-domain simulation models one position; a "
-                                       "multi-position procedure is budgeted by `gyroreq report`",
-                                       "alignment.positions")
         op = spec.op.with_(heading=simulated_heading(spec.op))
-        if op.configuration == "single-axis":
+        if op.configuration == "single-axis" and not strict.indexed_full(op):
             check_single_axis_heading(op.heading)  # type: ignore[arg-type]
-        grid = TimeGrid.for_duration(op.alignment_time, rate_hz)
+        if op.procedure.indexed:
+            schedule = DwellSchedule.of(op.procedure, op.alignment_time, rate_hz)
+            samples, duration, dwell = schedule.samples, schedule.total, schedule.dwell
+        else:
+            grid = TimeGrid.for_duration(op.alignment_time, rate_hz)
+            samples, duration, dwell = grid.samples, grid.duration, None
     except SimulationInputError as err:
         field = err.field if "." in err.field else f"--{err.field}"  # a spec field or an option
         raise InputError(str(err), file=spec.file, field=field,
@@ -903,18 +1269,22 @@ def simulate_spec(spec: Spec, runs: int, seed: int, rate_hz: float | None = None
             term_errors[tid] = monte_carlo(op, levels.only(tid), runs, seed, rate_hz, workers=workers,
                                            progress=progress, progress_offset=runs * (k + 1),
                                            progress_total=total, options=options)
-        term_expected = expected_sigmas(op, levels, grid.duration, fixed_end_phase=True,
+        term_expected = expected_sigmas(op, levels, duration, fixed_end_phase=True,
                                         options=options)
     if spec.op.heading is None:
         remarks.append("Heading 'worst' is simulated at A = 45° (ψ' = 45°).")
+    if dwell is not None:
+        remarks.append(f"The unit is turned between dwells ({op.procedure.describe()}): one record "
+                       f"of {duration:g} s from turn-on, {dwell:g} s averaged per dwell, the samples "
+                       f"of each turn discarded, the dwells demodulated with the commanded angles.")
     law_weight = IN_RUN_WEIGHTS[options.in_run]
     if options.in_run_weight is not None and abs(options.in_run_weight - law_weight) > 1e-12:
         remarks.append(f"The in-run bias is simulated by its law '{options.in_run}' (w = "
                        f"{law_weight:.4g}), not at the model's in_run_weight {options.in_run_weight:g}.")
     return SpecSimulation(
         budget=budget, op=op, levels=levels, runs=int(runs), seed=int(seed), rate_hz=float(rate_hz),
-        samples=grid.samples, duration=grid.duration, errors=errors,
-        expected_sigma=expected_sigmas(op, levels, grid.duration, options=options),
+        samples=samples, duration=duration, errors=errors,
+        expected_sigma=expected_sigmas(op, levels, duration, options=options),
         term_errors=term_errors, term_expected_sigma=term_expected,
         elapsed=time.perf_counter() - t0, remarks=remarks, algorithm=estimator(op, options),
-        in_run=options.in_run)
+        in_run=options.in_run, dwell=dwell)

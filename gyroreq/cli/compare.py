@@ -30,6 +30,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="the gyros of this datasheet ... (repeatable, paired in order with --accel)")
     p.add_argument("--accel", action="append", default=[], metavar="ACCEL.yaml",
                    help="... with the accelerometers of this one")
+    p.add_argument("--procedures", metavar="NAMES", default=None,
+                   help="assess every candidate under each of these alignment procedures "
+                        "(comma-separated: 1, 2, 4, 2-symmetric, 4-symmetric) and rank by its "
+                        "best (the spec's time per turn)")
     add_report_arguments(p, FORMATS, run)
 
 
@@ -48,7 +52,22 @@ def run(args: argparse.Namespace) -> int:
                                                                      strict=True)))
     else:
         candidates = candidates_from_spec(spec)
-    result = compare(spec, candidates)
-    document = compare_document(result)
+    if args.procedures is None:
+        result = compare(spec, candidates)
+        document = compare_document(result)
+        write_report(document, fmt, args)
+        return 0 if result.any_met else 1
+    from gyroreq.analyses.compare_procedures import compare_procedures, parse_procedures
+    from gyroreq.report.compare_document import procedure_comparison_document
+
+    comparison = compare_procedures(spec, candidates, parse_procedures(args.procedures))
+    names = [p.name for p in comparison.procedures]
+    own = spec.op.procedure.name
+    k = names.index(own) if own in names and comparison.results[names.index(own)] else \
+        next(i for i, r in enumerate(comparison.results) if r is not None)
+    base = comparison.results[k]
+    assert base is not None
+    document = compare_document(base)
+    document["procedures"] = procedure_comparison_document(comparison)
     write_report(document, fmt, args)
-    return 0 if result.any_met else 1
+    return 0 if comparison.any_met else 1

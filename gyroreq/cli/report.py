@@ -12,7 +12,7 @@ from gyroreq.cli.common import (
 )
 
 FORMATS = ("md", "html", "tex", "csv", "json")
-SOLVE_FOR = ("alignment.time",)
+SOLVE_FOR = ("alignment.time", "alignment.positions")
 """Choices of ``--solve-for`` (:data:`gyroreq.analyses.reporting.SOLVE_FOR`; not imported, so --help
 stays fast)."""
 
@@ -25,11 +25,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                                    "(exit 3 if the requirement is infeasible).")
     p.add_argument("spec", metavar="SPEC", help="YAML spec file")
     p.add_argument("--solve-for", choices=SOLVE_FOR, default=None,
-                   help="also find the shortest alignment time at which the spec's sensors "
-                        "meet the requirement (readiness time)")
+                   help="alignment.time: also find the shortest alignment time at which the "
+                        "spec's sensors meet the requirement (readiness time); "
+                        "alignment.positions: the procedure (1, 2 or 4 positions and the order) "
+                        "with the shortest readiness time, turns counted")
     p.add_argument("--sensors", metavar="DATASHEET", default=None,
-                   help="take the sensor values from a datasheet (one unit's full report against "
-                        "the spec's requirement and operating point)")
+                   help="take the sensor values from a datasheet (a file or catalogue:NAME; one "
+                        "unit's full report against the spec's requirement and operating point)")
     add_report_arguments(p, FORMATS, run)
 
 
@@ -39,9 +41,18 @@ def run(args: argparse.Namespace) -> int:
     fmt = output_format(args, FORMATS)
     spec = load_spec_and_warn(args.spec)
     if args.sensors is not None:
+        from gyroreq.errors import InputError
+        from gyroreq.inputs.catalogue import catalogue_paths, is_catalogue
         from gyroreq.inputs.datasheet import load_datasheet, spec_with_datasheet
 
-        spec = spec_with_datasheet(spec, load_datasheet(args.sensors))
+        sheet = args.sensors
+        if is_catalogue(sheet):
+            found = catalogue_paths(sheet)
+            if len(found) != 1:
+                raise InputError(f"expected one bundled datasheet for {sheet!r}, found "
+                                 f"{len(found)} (see gyroreq example)", field="--sensors")
+            sheet = str(found[0])
+        spec = spec_with_datasheet(spec, load_datasheet(sheet))
     report = build_report(spec, with_curves=needs_curves(fmt, args.template),
                           solve_for=args.solve_for)
     write_report(report.document, fmt, args)

@@ -141,6 +141,10 @@ def _noise_study(spec: Spec, args: argparse.Namespace) -> dict[str, Any]:
     from gyroreq.report.simulation import noise_study_document
     from gyroreq.terms import term_index
 
+    if spec.op.procedure.indexed:
+        raise InputError("--noise-study models the gyro read-out of one dwell: expected a "
+                         "one-position spec (alignment.positions: 1)", file=args.spec,
+                         field="alignment.positions", line=spec.lines.get("alignment.positions"))
     levels, _ = spec_levels(spec)
     config = NoiseStudyConfig()
     if args.rate is not None:

@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
 import numpy as np
@@ -89,6 +89,8 @@ class Linearization:
     procedure: Procedure = ONE_POSITION
     demodulation: np.ndarray | None = None
     """(P, 3, 3): the case-frame mean outputs are Σ_p D_p·m_p (None: one position, D = 1)."""
+    spatial: dict[str, np.ndarray] = field(default_factory=dict, compare=False, repr=False)
+    """Memo of :func:`dwell_coefficients` per term (they do not depend on the time)."""
 
     def at_position(self, p: int) -> Linearization:
         """The same cases with the body-frame truths of dwell p: R_z(β_p)ᵀ·(ω_c, f_c)."""
@@ -104,6 +106,13 @@ class Linearization:
             return body
         d = self.demodulation[p]
         return np.concatenate([body[..., :3] @ d.T, body[..., 3:] @ d.T], -1)
+
+    def dwell_gradient(self, p: int) -> np.ndarray:
+        """(cases, 6): the gradient with respect to dwell p's body-frame mean outputs, G·D_p."""
+        if self.demodulation is None:
+            return self.gradient
+        d = self.demodulation[p]
+        return np.concatenate([self.gyro_gradient @ d, self.accel_gradient @ d], axis=-1)
 
     @property
     def gradient(self) -> np.ndarray:
@@ -509,10 +518,45 @@ def perturbation(lin: Linearization, op: OperatingPoint, options: ModelOptions,
     return np.einsum("ckr,ckrm->ckm", z, total)
 
 
+def dwell_coefficients(lin: Linearization, op: OperatingPoint, options: ModelOptions,
+                       term_id: str) -> np.ndarray:
+    """(cases, components, P): (G·D_p)·P_k(p), each dwell's share per unit before time weights.
+
+    The term functions are spatial (their time behaviour is the time law), so this does not
+    depend on the alignment time: it is memoised on ``lin`` and a readiness search over T
+    only re-weights it.
+    """
+    cached = lin.spatial.get(term_id)
+    if cached is not None:
+        return cached
+    function = TERM_FUNCTIONS[term_id]
+    out = np.stack([np.einsum("ckm,cm->ck", function(lin.at_position(p), op, options),
+                              lin.dwell_gradient(p))
+                    for p in range(len(lin.procedure.angles))], axis=-1)
+    lin.spatial[term_id] = out
+    return out
+
+
 def coefficients(lin: Linearization, op: OperatingPoint, options: ModelOptions,
                  term_id: str) -> np.ndarray:
-    """c_k = G·P_k of one term: (cases, components), rad of azimuth per SI unit."""
-    return np.einsum("ckm,cm->ck", perturbation(lin, op, options, term_id), lin.gradient)
+    """c_k = G·P_k of one term: (cases, components), rad of azimuth per SI unit.
+
+    c_kr = Σ_p L_pr·(G·D_p)·P_k(p) (:func:`dwell_coefficients` weighted by the time law),
+    then combined over the r factors as :func:`perturbation` does (signed for r = 1).
+    """
+    term = TERM_BY_ID[term_id]
+    factors = time_factors(op.procedure, op.alignment_time, term.time, options.in_run,
+                           options.in_run_weight)                                   # (P, r)
+    spatial = dwell_coefficients(lin, op, options, term_id)                         # (c, k, P)
+    c = np.einsum("ckp,pr->ckr", spatial, factors)
+    if op.procedure.indexed:  # what cancels, cancels exactly (not to 1e-16 of rounding)
+        scale = np.einsum("ckp,pr->ckr", np.abs(spatial), np.abs(factors))
+        c = np.where(np.abs(c) <= CANCELLED * scale, 0.0, c)
+    if c.shape[2] == 1:
+        return c[:, :, 0]
+    if term.time == "pulse" and _rule(term.nature, options)[0] == "sum":
+        return np.sum(np.abs(c), -1)
+    return np.sqrt(np.sum(c**2, -1))
 
 
 def case_sensitivities(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
@@ -528,26 +572,55 @@ def evaluation(op: OperatingPoint, options: ModelOptions) -> tuple[tuple[Case, .
     Memoised on the frozen operating point and options: the sensitivities and the validity
     check (:mod:`gyroreq.model.validity`) share one evaluation. Do not modify the arrays.
 
-    For ``atan2`` at the worst heading: the 1° grid of :func:`cases`, then for each
-    term a 0.01° grid within ±1° of its maximum (the union of all, so each term's
-    maximum over the union is its maximum over heading to ~1e-8).
+    For a heading grid (``atan2``, one gyro indexed to three or more directions) at the
+    worst heading: the 1° grid of :func:`cases`, then for each term a 0.01° grid within
+    ±1° of its maximum (the union of all, so each term's maximum over the union is its
+    maximum over heading to ~1e-8). The linearisations do not depend on the alignment
+    time, so they are memoised apart (:func:`_linearized`): a readiness search re-uses them.
     """
     algorithm = estimator(op, options)
-    base = list(cases(op, algorithm))
-    lin = linearize(op, base, algorithm)
+    base, lin = _linearized(_timeless(op), algorithm, None)
     if not heading_grid(op, algorithm):
-        return tuple(base), lin
+        return base, lin
     coarse = case_sensitivities(lin, op, options)
     headings = np.array([c.heading for c in base])
-    best = np.unique(headings[np.argmax(coarse, axis=0)])
-    fine = np.concatenate([b + np.arange(-HEADING_GRID_STEP, HEADING_GRID_STEP + 1e-12,
-                                         HEADING_REFINE_STEP) for b in best])
-    refined = list(cases(op, algorithm, headings=list(fine)))
-    extra = linearize(op, refined, algorithm)
+    # the first heading within 1e-9 of each term's maximum (a heading-independent term would
+    # otherwise pick its maximum by rounding noise, and the refinement would change with T)
+    top = coarse >= coarse.max(axis=0) * (1.0 - 1e-9)
+    best = tuple(float(h) for h in np.unique(headings[np.argmax(top, axis=0)]))
+    return _refined(_timeless(op), algorithm, best)
+
+
+def _timeless(op: OperatingPoint) -> OperatingPoint:
+    """``op`` with the alignment time removed (the linearisation does not depend on it)."""
+    return op.with_(alignment_time=0.0)
+
+
+@lru_cache(maxsize=256)
+def _refined(op: OperatingPoint, algorithm: Algorithm,
+             best: tuple[float, ...]) -> tuple[tuple[Case, ...], Linearization]:
+    """The coarse cases and the fine grids around ``best``, one linearisation (memoised, so
+    its :func:`dwell_coefficients` are shared by every alignment time)."""
+    base, lin = _linearized(op, algorithm, None)
+    refined, extra = _linearized(op, algorithm, best)
     arrays = [np.concatenate([getattr(lin, name), getattr(extra, name)])
               for name in ("gyro_gradient", "accel_gradient", "rate", "force")]
-    return tuple(base + refined), replace(lin, gyro_gradient=arrays[0], accel_gradient=arrays[1],
-                                          rate=arrays[2], force=arrays[3])
+    return base + refined, replace(lin, gyro_gradient=arrays[0], accel_gradient=arrays[1],
+                                   rate=arrays[2], force=arrays[3], spatial={})
+
+
+@lru_cache(maxsize=256)
+def _linearized(op: OperatingPoint, algorithm: Algorithm,
+                around: tuple[float, ...] | None) -> tuple[tuple[Case, ...], Linearization]:
+    """The cases of :func:`cases` (``around`` None) or the fine grid within ±1° of each
+    heading in ``around``, and their linearisation."""
+    if around is None:
+        case_list = list(cases(op, algorithm))
+    else:
+        fine = np.concatenate([b + np.arange(-HEADING_GRID_STEP, HEADING_GRID_STEP + 1e-12,
+                                             HEADING_REFINE_STEP) for b in around])
+        case_list = list(cases(op, algorithm, headings=list(fine)))
+    return tuple(case_list), linearize(op, case_list, algorithm)
 
 
 def sensitivities(op: OperatingPoint, options: ModelOptions) -> np.ndarray:

@@ -10,7 +10,9 @@ term alone uses the whole budget; also ``single_term_tolerance`` in
 none is; see :mod:`gyroreq.solve.allocate`). The top level gains ``allocation`` {``method``,
 ``status``, ``objective``, ``total_arcmin`` (one entry per scenario, the binding one
 marked), ``budget_shadow_price``} and, with ``--solve-for alignment.time``,
-``readiness`` {``alignment_time_s``, ``feasible``, …}. Infinite values are null.
+``readiness`` {``alignment_time_s``, ``feasible``, …}; for a multi-position spec or with
+``--solve-for alignment.positions``, ``procedures`` (:func:`procedures_document`).
+Infinite values are null.
 """
 
 from __future__ import annotations
@@ -19,9 +21,11 @@ import math
 from typing import TYPE_CHECKING, Any
 
 from gyroreq.numbers import ARCMIN
+from gyroreq.report.document import procedure_document
 
 if TYPE_CHECKING:
     from gyroreq.solve.inverse import InverseResult, Readiness
+    from gyroreq.solve.procedures import ProcedureOption
 
 
 def _finite(value: float | None, scale: float = 1.0) -> float | None:
@@ -80,3 +84,43 @@ def readiness_document(readiness: Readiness) -> dict[str, Any]:
         "curve": [{"alignment_time_s": t, "total_arcmin": total / ARCMIN}
                   for t, total in readiness.curve],
     }
+
+
+def procedures_document(options: list[ProcedureOption], total_time: float, spec_name: str,
+                        best: ProcedureOption | None = None) -> dict[str, Any]:
+    """``procedures``: per procedure its readiness and balanced tolerances (side by side).
+
+    {``spec`` (the spec's procedure name), ``best`` (the shortest readiness, or null),
+    ``rows`` [{``procedure``, ``readiness_s``, ``feasible``, ``limit_arcmin``,
+    ``unavailable``}], ``tolerances`` [{``id``, ``unit``, ``values`` (one per row, in the
+    unit; null: not assessed), ``unbounded`` (one per row: the term cancels)}]}.
+    """
+    rows = []
+    for o in options:
+        r = o.readiness
+        rows.append({
+            "procedure": procedure_document(o.procedure, total_time),
+            "readiness_s": r.alignment_time if r is not None else None,
+            "feasible": r.feasible if r is not None else None,
+            "limit_arcmin": r.limit / ARCMIN if r is not None else None,
+            "unavailable": o.unavailable,
+        })
+    ids: list[str] = []
+    units: dict[str, str] = {}
+    for o in options:
+        for t in (o.allocation.terms if o.allocation is not None else []):
+            if t.id not in units:
+                ids.append(t.id)
+                units[t.id] = t.unit
+    tolerances = []
+    for tid in ids:
+        values, unbounded = [], []
+        for o in options:
+            by_id = {t.id: t for t in o.allocation.terms} if o.allocation is not None else {}
+            t = by_id.get(tid)
+            finite = t is not None and math.isfinite(t.tolerance_si)
+            values.append(t.tolerance if finite and t is not None else None)
+            unbounded.append(t is not None and not finite)
+        tolerances.append({"id": tid, "unit": units[tid], "values": values, "unbounded": unbounded})
+    return {"spec": spec_name, "best": best.procedure.name if best is not None else None,
+            "rows": rows, "tolerances": tolerances}

@@ -26,6 +26,7 @@ from gyroreq.terms import TERM_BY_ID, TERMS
 
 if TYPE_CHECKING:
     from gyroreq.analyses.compare import CandidateResult, CompareResult, TermAssessment
+    from gyroreq.analyses.compare_procedures import ProcedureComparison
     from gyroreq.inputs.datasheet import Datasheet, DatasheetValue
 
 TOLERANCE_UNITS: dict[str, str] = {
@@ -267,3 +268,24 @@ def _unit(term_id: str) -> str:
 
 def _in(term_id: str, value_si: float | None, unit: str) -> float | None:
     return None if value_si is None else in_unit(value_si, term_id, unit)
+
+
+def procedure_comparison_document(comparison: ProcedureComparison) -> dict[str, Any]:
+    """The ``procedures`` section of a compare document under ``--procedures``.
+
+    {``names``, ``unavailable`` (per procedure, the reason or null), ``ranking`` [{``name``,
+    ``best`` (procedure name), ``rows`` (per procedure {``total_arcmin``, ``margin_arcmin``,
+    ``met``, ``readiness_s``} or null)}]}, best candidate first (by its best procedure).
+    """
+    ranking = []
+    for name, best in comparison.ranking:
+        rows: list[dict[str, Any] | None] = []
+        for k in range(len(comparison.procedures)):
+            c = comparison.result_of(name, k)
+            rows.append(None if c is None else {
+                "total_arcmin": azimuth_arcmin(c.total) if not c.impossible else None,
+                "margin_arcmin": c.margin / ARCMIN if not c.impossible else None,
+                "met": c.met, "readiness_s": c.readiness_time})
+        ranking.append({"name": name, "best": comparison.procedures[best].name, "rows": rows})
+    return {"names": [p.name for p in comparison.procedures],
+            "unavailable": list(comparison.reasons), "ranking": ranking}

@@ -17,6 +17,7 @@ from gyroreq.terms import TERM_BY_ID
 if TYPE_CHECKING:
     from gyroreq.analyses.budget import BudgetResult
     from gyroreq.model import ModelOptions, OperatingPoint
+    from gyroreq.model.procedure import Procedure
 
 
 class HasOperatingPoint(Protocol):
@@ -61,16 +62,16 @@ def operating_point_document(result: HasOperatingPoint) -> dict[str, Any]:
         "gravity_mps2": op.gravity,
         "gravity_source": result.gravity_source,
         "earth_rate_radps": op.earth_rate,
-        "procedure": procedure_document(op),
+        "procedure": procedure_document(op.procedure, op.alignment_time),
     }
 
 
-def procedure_document(op: Any) -> dict[str, Any]:
-    """``procedure`` {name, positions, angles_deg, turns, index_time_s, dwell_s} of an operating point."""
-    proc = op.procedure
-    return {"name": proc.name, "positions": proc.positions,
-            "angles_deg": [math.degrees(a) % 360.0 for a in proc.angles], "turns": proc.turns,
-            "index_time_s": proc.index_time, "dwell_s": proc.dwell(op.alignment_time)}
+def procedure_document(procedure: Procedure, total_time: float) -> dict[str, Any]:
+    """``procedure`` {name, positions, angles_deg, turns, index_time_s, dwell_s} at total time T."""
+    return {"name": procedure.name, "positions": procedure.positions,
+            "angles_deg": [math.degrees(a) % 360.0 for a in procedure.angles],
+            "turns": procedure.turns, "index_time_s": procedure.index_time,
+            "dwell_s": procedure.dwell(total_time)}
 
 
 HALF_TURN_ARCMIN = 180 * 60

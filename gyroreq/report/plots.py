@@ -98,3 +98,23 @@ def latitude_plot(doc: dict[str, Any], labels: dict[str, str], tr: Callable[...,
                        tr("axis_latitude"), doc["statistical_level"],
                        req["azimuth_arcmin"] if req else None, logx=False, tr=tr,
                        at=abs(doc["operating_point"]["latitude_deg"]))
+
+
+def procedure_plot(doc: dict[str, Any], tr: Callable[..., str]) -> str:
+    """Total ΔA against the dwell time per position, one line per procedure (1, 2, 4 positions)."""
+    curve = doc["curves"]["procedures"]
+    plt = pyplot()
+    req = doc.get("requirement")
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots()
+        for name, totals in curve["totals_rss_arcmin"].items():
+            ax.plot(curve["x"], totals, lw=1.5, label=tr("plot_positions", name=name))
+        if req:
+            ax.axhline(req["azimuth_arcmin"], color="#d62728", ls="--", lw=1,
+                       label=tr("plot_target", target=f"{req['azimuth_arcmin']:g}"))
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel(tr("axis_dwell"))
+        ax.set_ylabel(tr("plot_delta_a", level=doc["statistical_level"]))
+        ax.legend(fontsize=7, loc="best")
+        return figure_svg(fig)

@@ -181,7 +181,8 @@ def html_plots(document: dict[str, Any], tr: Translator) -> dict[str, str]:
 
 
 def budget_plots(document: dict[str, Any], tr: Translator) -> dict[str, str]:
-    """The three inline SVG plots of the budget report (those whose data the document holds)."""
+    """The inline SVG plots of the budget report (those whose data the document holds): the
+    contributions, ΔA(T), ΔA(φ) and, for the strict model, ΔA against dwell per procedure."""
     from gyroreq.report import plots
 
     labels = {t["id"]: f"{t['group']}: {tr.term_name(t['id'])}" for t in document["terms"]}
@@ -192,6 +193,8 @@ def budget_plots(document: dict[str, Any], tr: Translator) -> dict[str, str]:
     if "curves" in document:
         out["time"] = plots.time_plot(document, labels, tr)
         out["latitude"] = plots.latitude_plot(document, labels, tr)
+        if "procedures" in document["curves"]:
+            out["procedures"] = plots.procedure_plot(document, tr)
     return out
 
 

@@ -4,7 +4,10 @@ Top-level keys of the contract: ``runs``, ``seed``, ``rate_hz``, ``simulated``
 {``mean_arcmin``, ``sigma_arcmin``, ``three_sigma_arcmin``, ``max_abs_arcmin``},
 ``analytic`` {``rss_arcmin``, ``sum_arcmin``} and ``terms`` (one row per term id,
 with ``simulated_arcmin`` — null unless the run was ``--per-term`` — and
-``analytic_arcmin``). Everything else is context for the templates. ``kind`` is
+``analytic_arcmin``). Everything else is context for the templates: among it
+``averaging_time_s`` (the record simulated from turn-on, turns included),
+``dwell_s`` (the time averaged per dwell of a multi-position procedure; null for one
+position) and ``operating_point.procedure`` (the procedure simulated). ``kind`` is
 ``"simulate"``, so the report layer renders it with ``simulate.{fmt}.j2``; the
 histogram, the analytic marks and the noise study's A(t) series are plain lists so
 that any format's template can draw them. Nothing here computes physics.
@@ -95,6 +98,7 @@ def simulation_document(sim: SpecSimulation) -> dict[str, Any]:
         "rate_hz": sim.rate_hz,
         "samples_per_run": sim.samples,
         "averaging_time_s": sim.duration,
+        "dwell_s": sim.dwell,
         "elapsed_s": sim.elapsed,
         "statistical_level": "1σ",
         "operating_point": op_doc,

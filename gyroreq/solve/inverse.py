@@ -245,7 +245,11 @@ def shortest_time(total: Callable[[float], float], target: float, lo: float, hi:
 
 
 def solve_readiness(spec: Spec, rtol: float = 1e-10) -> Readiness:
-    """Shortest T with ΔA(T) ≤ target (:func:`shortest_time`); ``limit`` is the least ΔA of any T."""
+    """Shortest T with ΔA(T) ≤ target (:func:`shortest_time`); ``limit`` is the least ΔA of any T.
+
+    T is the total time, the procedure's turns included (the search starts where the turns
+    leave a dwell: T > n_t·τ_i).
+    """
     req = spec.requirement
     if req is None:
         raise InputError("--solve-for alignment.time needs a requirement", file=spec.file,
@@ -263,7 +267,8 @@ def solve_readiness(spec: Spec, rtol: float = 1e-10) -> Readiness:
 
     target = req.azimuth
     base = spec.op.alignment_time
-    t_star, limit, _ = shortest_time(total, target, T_MIN, T_MAX, rtol)
+    turning = spec.op.procedure.turns * spec.op.procedure.index_time  # no dwell before it
+    t_star, limit, _ = shortest_time(total, target, turning + T_MIN, T_MAX, rtol)
     if t_star is None:
         grid = [base * f for f in (0.25, 1.0, 4.0, 16.0, 64.0)]
         return Readiness(False, None, limit, target, req.combine, base,

@@ -48,7 +48,8 @@ def spec_with_procedure(spec: Spec, procedure: Procedure) -> Spec:
     return replace(spec, op=spec.op.with_(procedure=procedure))
 
 
-def _unavailable(spec: Spec, procedure: Procedure) -> str | None:
+def unavailable_reason(spec: Spec, procedure: Procedure) -> str | None:
+    """Why ``procedure`` cannot be applied to ``spec`` (None: it can)."""
     if procedure.indexed and spec.options.form == "paper":
         return "form: paper models one position"
     if procedure.indexed and spec.options.in_run_weight is not None:
@@ -69,7 +70,7 @@ def assess_procedures(spec: Spec, names: tuple[str, ...] = DESIGN_CANDIDATES, *,
     out = []
     for name in names:
         procedure = replace(named_procedure(name), index_time=spec.op.procedure.index_time)
-        why = _unavailable(spec, procedure)
+        why = unavailable_reason(spec, procedure)
         if why is not None:
             out.append(ProcedureOption(procedure, unavailable=why))
             continue
