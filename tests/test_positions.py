@@ -267,7 +267,7 @@ def test_bad_procedures_exit_2_with_one_line(tmp_path, capsys, positions, config
 NOISE_ONLY = """gyroreq: 1
 name: one-gyro north finder, noise only
 site: {latitude: 45 deg}
-alignment: {time: 10 min, configuration: single-axis, positions: 2, index_time: 15 s,
+alignment: {time: 90 min, configuration: single-axis, positions: 2, index_time: 15 s,
             max_tilt: 0 deg}
 requirement: {azimuth: 3 arcmin}
 sensors:
@@ -402,3 +402,21 @@ def test_compare_procedures_bad_names(tmp_path, capsys):
         assert main(["compare", str(spec), "--procedures", bad]) == 2
         line = one_line(capsys)
         assert "--procedures" in line and "expected procedure names" in line
+
+
+def test_readiness_curve_stays_where_the_turns_leave_a_dwell(tmp_path):
+    """T*/4 can fall below the turning time n_t·τ: such points are left out of the curve."""
+    from gyroreq.inputs.spec import load_spec
+    from gyroreq.solve.inverse import solve_readiness
+
+    path = tmp_path / "long-turns.yaml"
+    path.write_text(NOISE_ONLY.replace("positions: 2, index_time: 15 s",
+                                       "positions: 4, index_time: 20 min"), encoding="utf-8")
+    spec = load_spec(path)
+    ready = solve_readiness(spec)
+    turning = 3 * 1200.0
+    n = 0.01 * DEG / 60
+    core = 2 * (n / (spec.op.horizontal_earth_rate * 3 * DEG / 60)) ** 2
+    assert ready.alignment_time == pytest.approx(turning + core, rel=1e-6)  # T* = 3τ + 2(N/Wt)²
+    assert ready.alignment_time / 4 < turning
+    assert all(t > turning for t, _ in ready.curve) and len(ready.curve) >= 3

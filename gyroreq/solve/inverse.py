@@ -271,7 +271,7 @@ def solve_readiness(spec: Spec, rtol: float = 1e-10) -> Readiness:
     t_star, limit, _ = shortest_time(total, target, turning + T_MIN, T_MAX, rtol)
     if t_star is None:
         grid = [base * f for f in (0.25, 1.0, 4.0, 16.0, 64.0)]
-        return Readiness(False, None, limit, target, req.combine, base,
-                         [(t, total(t)) for t in grid])
-    grid = sorted({t_star * f for f in (0.25, 0.5, 1.0, 2.0, 4.0)} | {base})
-    return Readiness(True, t_star, limit, target, req.combine, base, [(t, total(t)) for t in grid])
+    else:
+        grid = sorted({t_star * f for f in (0.25, 0.5, 1.0, 2.0, 4.0)} | {base})
+    curve = [(t, total(t)) for t in grid if t > turning]  # a shorter T leaves no dwell
+    return Readiness(t_star is not None, t_star, limit, target, req.combine, base, curve)
