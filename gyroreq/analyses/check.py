@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -255,8 +255,10 @@ def _check_datasheet(path: str, start: float) -> list[CheckOutcome]:
             *(CheckOutcome(path, cid, "skip", reason=NOT_A_SPEC) for cid in CHECKS)]
 
 
-def check_spec(path: str, *, report_file: str | None = None) -> list[CheckOutcome]:
-    """Run every check on the spec at ``path``; an invalid spec fails ``valid`` and skips the rest.
+def check_spec(path: str, *, report_file: str | None = None,
+               overrides: Sequence[str] = ()) -> list[CheckOutcome]:
+    """Run every check on the spec at ``path`` (with ``--set`` what-ifs ``overrides``); an
+    invalid spec fails ``valid`` and skips the rest.
 
     A datasheet file (a top-level ``gyroreq_datasheet`` key and no ``gyroreq`` key) is
     validated as a datasheet under ``valid``, its other checks skipped; a YAML file with
@@ -274,7 +276,7 @@ def check_spec(path: str, *, report_file: str | None = None) -> list[CheckOutcom
             raise InputError("missing required key 'gyroreq' (e.g. gyroreq: 1): neither a spec "
                              "nor a datasheet (top-level 'gyroreq_datasheet: 1')",
                              file=file, field="gyroreq", line=lines.get(""))
-        spec = spec_from_source(raw, lines, file)
+        spec = spec_from_source(raw, lines, file, overrides)
     except InputError as err:
         return _invalid(path, err, "the spec is not valid")
     outcomes = [CheckOutcome(path, "valid", "pass", seconds=time.perf_counter() - start)]

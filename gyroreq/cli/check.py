@@ -20,6 +20,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         ".xml junit; else text)")
     p.add_argument("-o", "--output", metavar="FILE", default=None,
                    help="write to FILE atomically instead of stdout")
+    from gyroreq.cli.common import add_set_argument
+
+    add_set_argument(p)
     p.set_defaults(run=run)
 
 
@@ -49,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"{len(args.report)} --report files for {len(specs)} specs", field="--report")
     reports = args.report + [None] * (len(specs) - len(args.report))
     outcomes = [o for spec, report in zip(specs, reports, strict=True)
-                for o in check_spec(spec, report_file=report)]
+                for o in check_spec(spec, report_file=report, overrides=args.overrides)]
     code = exit_code(outcomes)
     emit(render_check(outcomes, fmt, code), args.output)
     return code

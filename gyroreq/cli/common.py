@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -47,6 +47,7 @@ def add_report_arguments(parser: argparse.ArgumentParser, formats: tuple[str, ..
     """The options of a command that renders through the report layer, and its ``run``."""
     add_output_arguments(parser, formats)
     add_render_arguments(parser)
+    add_set_argument(parser)
     parser.set_defaults(run=run)
 
 
@@ -61,11 +62,21 @@ def add_render_arguments(parser: argparse.ArgumentParser) -> None:
                              "doc, tr, term_name, lang, plots, standalone, version)")
 
 
-def load_spec_and_warn(path: str) -> Spec:
-    """Load the spec at ``path``; its warnings go to stderr, one line each (naming file and field)."""
+def add_set_argument(parser: argparse.ArgumentParser) -> None:
+    """``--set FIELD=VALUE`` (repeatable): a what-if on the spec, validated like the file."""
+    parser.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",
+                        dest="overrides",
+                        help="change one spec field before the run, e.g. --set "
+                             "gyro.bias_repeatability='0.005 deg/h' --set site.latitude='60 deg' "
+                             "(repeatable; a term id means its sensors value)")
+
+
+def load_spec_and_warn(path: str, overrides: Sequence[str] = ()) -> Spec:
+    """Load the spec at ``path`` (with ``--set`` what-ifs); its warnings go to stderr, one line
+    each (naming file and field)."""
     from gyroreq.inputs.spec import load_spec
 
-    spec = load_spec(path)
+    spec = load_spec(path, overrides=overrides)
     for warning in spec.warnings:
         print(f"gyroreq: warning: {warning}", file=sys.stderr)
     return spec

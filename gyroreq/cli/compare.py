@@ -46,7 +46,7 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--gyro and --accel come in pairs: got {len(args.gyro)} --gyro and "
                          f"{len(args.accel)} --accel", field="--gyro")
     fmt = output_format(args, FORMATS)
-    spec = load_spec_and_warn(args.spec)
+    spec = load_spec_and_warn(args.spec, args.overrides)
     if args.datasheets or args.gyro:
         candidates = candidates_from_paths(args.datasheets, list(zip(args.gyro, args.accel,
                                                                      strict=True)))

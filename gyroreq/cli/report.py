@@ -39,7 +39,7 @@ def run(args: argparse.Namespace) -> int:
     from gyroreq.analyses.reporting import build_report, needs_curves
 
     fmt = output_format(args, FORMATS)
-    spec = load_spec_and_warn(args.spec)
+    spec = load_spec_and_warn(args.spec, args.overrides)
     if args.sensors is not None:
         from gyroreq.errors import InputError
         from gyroreq.inputs.catalogue import catalogue_paths, is_catalogue

@@ -111,7 +111,7 @@ def run(args: argparse.Namespace) -> int:
     if args.seed < 0:
         raise InputError(f"expected a non-negative integer, got {args.seed}", field="--seed")
     _check_plot(args.plot)
-    spec = load_spec_and_warn(args.spec)
+    spec = load_spec_and_warn(args.spec, args.overrides)
     show = not args.no_progress and sys.stderr.isatty()
     progress = ProgressBar(sys.stderr, "simulate") if show else None
     sim = simulate_spec(spec, args.runs, args.seed, args.rate, per_term=args.per_term,

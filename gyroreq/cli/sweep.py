@@ -38,7 +38,7 @@ def run(args: argparse.Namespace) -> int:
     from gyroreq.report.sweep_document import sweep_document
 
     fmt = output_format(args, FORMATS)
-    spec = load_spec_and_warn(args.spec)
+    spec = load_spec_and_warn(args.spec, args.overrides)
     _, dimension, unit = SWEEPABLE[args.over]
     start, _ = to_si(args.start, dimension, field="--from", example=f"1 {unit}")
     stop, _ = to_si(args.stop, dimension, field="--to", example=f"1 {unit}")

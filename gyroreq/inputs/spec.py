@@ -12,7 +12,7 @@ from __future__ import annotations
 import difflib
 import math
 import os
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
 from statistics import NormalDist
@@ -145,19 +145,23 @@ class Spec:
 # --------------------------------------------------------------------------- entry point
 
 def load_spec(path_or_mapping: str | os.PathLike[str] | Mapping[str, Any] | Spec, *,
-              file: str | None = None) -> Spec:
+              file: str | None = None, overrides: Sequence[str] = ()) -> Spec:
     """Load, validate and convert a spec.
 
     ``path_or_mapping`` is a path to a YAML file (``str`` or path-like), an already
     parsed mapping (no line numbers then) or a :class:`Spec` (returned as is).
-    ``file`` names the source in messages (default: the path). Raises
-    :class:`InputError` (one line: file, line, dotted field, what was expected).
+    ``file`` names the source in messages (default: the path). ``overrides``: ``FIELD=VALUE``
+    what-ifs (:mod:`gyroreq.inputs.overrides`), set before validation; an error in an
+    overridden field names its ``--set``. Raises :class:`InputError` (one line: file, line,
+    dotted field, what was expected).
     """
-    if isinstance(path_or_mapping, Spec):
+    if isinstance(path_or_mapping, Spec) and not overrides:
         return path_or_mapping
+    if isinstance(path_or_mapping, Spec):
+        path_or_mapping = path_or_mapping.raw
     raw, lines, file = load_source(path_or_mapping, file=file, what="spec")
     refuse_other_document(raw, file, expected="spec")
-    return spec_from_source(raw, lines, file)
+    return spec_from_source(raw, lines, file, overrides)
 
 
 def refuse_other_document(raw: Mapping[str, Any], file: str | None, *, expected: str) -> None:
@@ -171,11 +175,32 @@ def refuse_other_document(raw: Mapping[str, Any], file: str | None, *, expected:
                          "after it", file=file, line=1)
 
 
-def spec_from_source(raw: dict[str, Any], lines: dict[str, int], file: str | None) -> Spec:
-    """Validate and convert an already parsed spec (``lines``: dotted field → line, for messages)."""
-    ctx = ErrorContext(file, lines)
-    validate_structure(raw, ctx)
-    return _build(raw, ctx)
+def spec_from_source(raw: dict[str, Any], lines: dict[str, int], file: str | None,
+                     overrides: Sequence[str] = ()) -> Spec:
+    """Validate and convert an already parsed spec (``lines``: dotted field → line, for messages).
+
+    ``overrides``: ``FIELD=VALUE`` what-ifs set first; an error in one names its ``--set``.
+    """
+    if not overrides:
+        ctx = ErrorContext(file, lines)
+        validate_structure(raw, ctx)
+        return _build(raw, ctx)
+    from gyroreq.inputs.overrides import apply_overrides, parse_override
+
+    parsed = [parse_override(text) for text in overrides]
+    raw = apply_overrides(raw, parsed)
+    changed = {o.field: o for o in parsed}
+    lines = {k: v for k, v in lines.items()
+             if not any(k == f or k.startswith(f + ".") or k.startswith(f + "[") for f in changed)}
+    try:
+        return spec_from_source(raw, lines, file)
+    except InputError as err:
+        for name, o in changed.items():
+            if err.field is not None and (err.field == name or err.field.startswith(name + ".")
+                                          or err.field.startswith(name + "[")):
+                raise InputError(f"{err.field}: {err.message}" if err.field != name
+                                 else err.message, field=o.option) from None
+        raise
 
 
 @dataclass

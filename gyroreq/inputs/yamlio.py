@@ -89,6 +89,16 @@ def load_source(source: object, *, file: str | None, what: str,
                      file=file)
 
 
+def parse_value(text: str, *, option: str) -> object:
+    """One YAML value given on the command line, read like a spec's (finite numbers, no
+    aliases beyond the cap); errors name ``option``."""
+    try:
+        data, _ = _parse(f"value: {text}\n", file=option)
+    except InputError as err:
+        raise InputError(err.message, field=option) from None
+    return data.get("value")
+
+
 def read_text(path: Path, *, file: str) -> str:
     """The file's text (UTF-8), or an :class:`InputError` saying why it cannot be read."""
     try:
