@@ -47,6 +47,7 @@ def build_report(spec: Spec, *, with_curves: bool = False, with_allocation: bool
 
     result = compute_budget(spec)
     document = budget_document(result)
+    document["provenance"] = provenance(spec)
     inverse = readiness = None
     if with_allocation and spec.requirement is not None:
         from gyroreq.report.allocation_document import allocation_document
@@ -74,6 +75,22 @@ def build_report(spec: Spec, *, with_curves: bool = False, with_allocation: bool
 
         document["curves"] = curves_document(spec.op, spec.options, spec.values_si())
     return Report(document=document, budget=result, inverse=inverse, readiness=readiness)
+
+
+def provenance(spec: Spec) -> dict[str, Any]:
+    """``provenance`` {tool, spec_sha256 (of the spec file's bytes; null for a mapping),
+    overrides (the --set what-ifs applied), reference}."""
+    import hashlib
+    from pathlib import Path
+
+    from gyroreq import __version__
+    from gyroreq.report.requirements import REFERENCE
+
+    digest = None
+    if spec.file and Path(spec.file).is_file():
+        digest = hashlib.sha256(Path(spec.file).read_bytes()).hexdigest()
+    return {"tool": f"gyroreq {__version__}", "spec_sha256": digest,
+            "overrides": list(spec.overrides), "reference": REFERENCE}
 
 
 def _procedures(spec: Spec, *, design: bool) -> dict[str, Any]:

@@ -11,7 +11,7 @@ from gyroreq.cli.common import (
     write_report,
 )
 
-FORMATS = ("md", "html", "tex", "csv", "json")
+FORMATS = ("md", "html", "tex", "csv", "json", "reqs")
 SOLVE_FOR = ("alignment.time", "alignment.positions")
 """Choices of ``--solve-for`` (:data:`gyroreq.analyses.reporting.SOLVE_FOR`; not imported, so --help
 stays fast)."""
@@ -53,6 +53,12 @@ def run(args: argparse.Namespace) -> int:
                                  f"{len(found)} (see gyroreq example)", field="--sensors")
             sheet = str(found[0])
         spec = spec_with_datasheet(spec, load_datasheet(sheet))
+    if fmt == "reqs" and spec.requirement is None:
+        from gyroreq.errors import InputError
+
+        raise InputError("--format reqs writes the balanced tolerances as requirements: the spec "
+                         "needs a requirement (e.g. requirement: {azimuth: 3 arcmin})",
+                         file=spec.file, field="requirement")
     report = build_report(spec, with_curves=needs_curves(fmt, args.template),
                           solve_for=args.solve_for)
     write_report(report.document, fmt, args)

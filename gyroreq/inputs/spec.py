@@ -13,7 +13,7 @@ import difflib
 import math
 import os
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from statistics import NormalDist
 from typing import TYPE_CHECKING, Any, Literal
@@ -120,6 +120,8 @@ class Spec:
     raw: dict[str, Any] = field(repr=False)
     lines: dict[str, int] = field(repr=False)
     warnings: list[str] = field(default_factory=list)
+    overrides: tuple[str, ...] = ()
+    """The ``--set FIELD=VALUE`` what-ifs applied to the file (reports say so)."""
 
     @property
     def sigma(self) -> float:
@@ -193,7 +195,7 @@ def spec_from_source(raw: dict[str, Any], lines: dict[str, int], file: str | Non
     lines = {k: v for k, v in lines.items()
              if not any(k == f or k.startswith(f + ".") or k.startswith(f + "[") for f in changed)}
     try:
-        return spec_from_source(raw, lines, file)
+        return replace(spec_from_source(raw, lines, file), overrides=tuple(overrides))
     except InputError as err:
         for name, o in changed.items():
             if err.field is not None and (err.field == name or err.field.startswith(name + ".")

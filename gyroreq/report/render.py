@@ -36,9 +36,10 @@ from typing import Any
 
 from gyroreq import __version__
 from gyroreq.numbers import format_number
+from gyroreq.report.formats import spreadsheet_safe
 from gyroreq.report.i18n import Translator
 
-FORMATS = ("md", "html", "tex", "csv", "json")
+FORMATS = ("md", "html", "tex", "csv", "json", "reqs")
 TEMPLATE_FILES = {"md": "report.md.j2", "html": "report.html.j2", "tex": "report.tex.j2"}
 """Templates of the budget report; a document of another ``kind`` (``compare``,
 ``simulate``) uses ``{kind}.{fmt}.j2``."""
@@ -262,7 +263,7 @@ def render_csv(document: dict[str, Any]) -> str:
     writer = csv.DictWriter(buf, fieldnames=columns, lineterminator="\n", extrasaction="ignore")
     writer.writeheader()
     for row in rows:
-        writer.writerow({k: ("" if v is None else v) for k, v in row.items()})
+        writer.writerow({k: ("" if v is None else spreadsheet_safe(v)) for k, v in row.items()})
     return buf.getvalue()
 
 
@@ -277,6 +278,10 @@ def render(document: dict[str, Any], fmt: str, *, lang: str = "en", standalone: 
         return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
     if fmt == "csv":
         return render_csv(document)
+    if fmt == "reqs":
+        from gyroreq.report.requirements import render_requirements
+
+        return render_requirements(document)
     template_name = TEMPLATE_FILES[fmt].replace("report", document.get("kind", "report"), 1)
     env = _environment(fmt)
     return env.get_template(template_name).render(**_context(document, fmt, lang, standalone))
