@@ -136,6 +136,11 @@ def write_report(document: dict[str, Any], fmt: str, args: argparse.Namespace) -
     from gyroreq.report.output import emit
 
     template = getattr(args, "template", None)
+    if fmt == "xlsx":
+        from gyroreq.report.xlsx import write_xlsx
+
+        write_xlsx(document, args.output)
+        return
     if template is not None:
         check_template(template)
     text = render_or_fail(document, fmt, lang=getattr(args, "lang", "en"),

@@ -11,7 +11,7 @@ from gyroreq.cli.common import (
     write_report,
 )
 
-FORMATS = ("md", "html", "tex", "csv", "json")
+FORMATS = ("md", "html", "tex", "csv", "json", "xlsx")
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
