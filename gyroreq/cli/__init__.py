@@ -15,7 +15,8 @@ from gyroreq import __version__
 from gyroreq.cli.common import refuse_overwriting_inputs
 from gyroreq.errors import GyroreqError
 
-COMMANDS = ("report", "check", "compare", "schema", "simulate", "sweep", "example", "interchange", "allan")
+COMMANDS = ("report", "check", "compare", "schema", "simulate", "sweep", "example", "interchange",
+            "allan", "diff")
 """Subcommand modules under :mod:`gyroreq.cli`; each has ``add_parser`` and ``run``."""
 
 

@@ -24,7 +24,8 @@ def add_output_arguments(parser: argparse.ArgumentParser, formats: tuple[str, ..
                         help="write to FILE atomically instead of stdout")
 
 
-INPUT_ARGUMENTS = ("spec", "specs", "datasheets", "gyro", "accel", "template", "report", "sensors")
+INPUT_ARGUMENTS = ("spec", "specs", "datasheets", "gyro", "accel", "template", "report", "sensors",
+                   "old", "new")
 """Argument names that hold input files, which ``-o`` must never overwrite."""
 
 
