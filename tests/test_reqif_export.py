@@ -153,3 +153,14 @@ def test_missing_package_is_an_input_error(documents, monkeypatch):
     assert err.value.field == "--format"
     assert str(err.value) == ("--format: --format reqif needs the reqif package: "
                               "pip install 'gyroreq[reqif]'")
+
+
+
+def test_cli_writes_reqif_that_reads_back(tmp_path, documents):
+    from gyroreq.cli import main
+
+    out = tmp_path / "balanced.reqif"
+    assert main(["report", str(ROOT / "specs" / "balanced.yaml"), "-o", str(out)]) == 0
+    objects = ReqIFParser.parse(str(out)).core_content.req_if_content.spec_objects
+    rows = requirement_rows(documents["balanced.yaml"])
+    assert [o.identifier for o in objects] == [r["id"] for r in rows]

@@ -142,6 +142,16 @@ def write_report(document: dict[str, Any], fmt: str, args: argparse.Namespace) -
 
         write_xlsx(document, args.output)
         return
+    if fmt == "reqif":
+        from gyroreq.report.output import emit
+        from gyroreq.report.reqif_export import reqif_text
+
+        if "allocation" not in document:
+            raise InputError("--format reqif writes the balanced tolerances as requirements: the "
+                             "spec needs a requirement", file=document.get("file"),
+                             field="requirement")
+        emit(reqif_text(document), args.output)
+        return
     if template is not None:
         check_template(template)
     text = render_or_fail(document, fmt, lang=getattr(args, "lang", "en"),

@@ -11,7 +11,7 @@ from gyroreq.cli.common import (
     write_report,
 )
 
-FORMATS = ("md", "html", "tex", "csv", "json", "reqs", "xlsx")
+FORMATS = ("md", "html", "tex", "csv", "json", "reqs", "xlsx", "reqif")
 SOLVE_FOR = ("alignment.time", "alignment.positions")
 """Choices of ``--solve-for`` (:data:`gyroreq.analyses.reporting.SOLVE_FOR`; not imported, so --help
 stays fast)."""

@@ -1,7 +1,8 @@
 """Output formats of the report layer and the file suffixes that name them."""
 
 SUFFIX_FORMATS = {".md": "md", ".markdown": "md", ".json": "json", ".html": "html",
-                  ".htm": "html", ".tex": "tex", ".csv": "csv", ".xlsx": "xlsx"}
+                  ".htm": "html", ".tex": "tex", ".csv": "csv", ".xlsx": "xlsx",
+                  ".reqif": "reqif"}
 
 
 def spreadsheet_safe(value: object) -> object:
