@@ -14,6 +14,7 @@ from gyroreq.inputs.spec import Spec
 
 if TYPE_CHECKING:
     from gyroreq.solve.inverse import InverseResult, Readiness
+    from gyroreq.solve.latitude_range import RangeAllocation
 
 SOLVE_FOR = ("alignment.time", "alignment.positions")
 """What ``--solve-for`` can solve for: the readiness time, and the procedure with the
@@ -45,6 +46,20 @@ def build_report(spec: Spec, *, with_curves: bool = False, with_allocation: bool
     """
     from gyroreq.report.document import budget_document
 
+    ranged = None
+    if spec.latitude_range is not None or (spec.requirement is not None
+                                           and spec.requirement.sec_latitude):
+        from gyroreq.solve.latitude_range import (
+            allocate_over_range,
+            binding_latitude,
+            spec_at,
+        )
+
+        if with_allocation and spec.requirement is not None:
+            ranged = allocate_over_range(spec)
+            spec = ranged.spec
+        else:
+            spec = spec_at(spec, binding_latitude(spec))
     result = compute_budget(spec)
     document = budget_document(result)
     document["provenance"] = provenance(spec)
@@ -53,8 +68,12 @@ def build_report(spec: Spec, *, with_curves: bool = False, with_allocation: bool
         from gyroreq.report.allocation_document import allocation_document
         from gyroreq.solve.inverse import compute_allocation
 
-        inverse = compute_allocation(spec)
+        inverse = ranged.inverse if ranged is not None else compute_allocation(spec)
         document = allocation_document(document, inverse)
+    if ranged is not None:
+        document["latitude_range"] = _latitude_range_document(spec, ranged)
+        document["remarks"] = [*document.get("remarks", []),
+                               *document["latitude_range"]["remarks"]]
     if solve_for is not None:
         from gyroreq.report.allocation_document import readiness_document
         from gyroreq.solve.inverse import solve_readiness
@@ -75,6 +94,36 @@ def build_report(spec: Spec, *, with_curves: bool = False, with_allocation: bool
 
         document["curves"] = curves_document(spec.op, spec.options, spec.values_si())
     return Report(document=document, budget=result, inverse=inverse, readiness=readiness)
+
+
+def _latitude_range_document(spec: Spec, ranged: RangeAllocation) -> dict[str, Any]:
+    """``latitude_range`` {low_deg, high_deg, budget_latitude_deg, binding_latitude_deg,
+    grid_points, worst_ratio, requirement_form, remarks}."""
+    import math
+
+    from gyroreq.numbers import ARCMIN
+
+    req = spec.requirement
+    assert req is not None
+    low, high = spec.latitude_range or (spec.op.latitude, spec.op.latitude)
+    form = (f"{req.base_azimuth / ARCMIN:.4g}′ · sec φ" if req.sec_latitude
+            and req.base_azimuth is not None else f"{req.azimuth / ARCMIN:.4g}′")
+    shown = math.degrees(spec.op.latitude)
+    binding = math.degrees(ranged.binding_latitude)
+    remarks = [
+        f"Requirement {form} over latitudes {math.degrees(low):g}° to {math.degrees(high):g}°: "
+        f"the tolerances hold at every latitude of the range ({len(ranged.latitudes)} grid "
+        f"latitudes as constraints, checked on a 0.1° grid around the largest: worst "
+        f"total/requirement {ranged.worst_ratio:.7f}); the allocation binds at φ = {binding:.4g}°.",
+        f"The budget is shown at φ = {shown:.4g}°, where the spec's sensors come closest to the "
+        f"requirement (requirement there {req.azimuth / ARCMIN:.4g}′)." if spec.sensors else
+        f"The budget is shown at the binding latitude φ = {shown:.4g}° (requirement there "
+        f"{req.azimuth / ARCMIN:.4g}′).",
+    ]
+    return {"low_deg": math.degrees(low), "high_deg": math.degrees(high),
+            "budget_latitude_deg": shown, "binding_latitude_deg": binding,
+            "grid_points": len(ranged.latitudes), "worst_ratio": ranged.worst_ratio,
+            "rounds": ranged.rounds, "requirement_form": form, "remarks": remarks}
 
 
 def provenance(spec: Spec) -> dict[str, Any]:

@@ -150,7 +150,10 @@ def _quantity(field: str, default: str | None = None) -> dict[str, Any]:
 
 def _site() -> dict[str, Any]:
     return _object({
-        "latitude": _quantity("site.latitude"),
+        "latitude": {"anyOf": [_quantity("site.latitude"), {
+            "type": "array", "minItems": 2, "maxItems": 2, "items": {"$ref": "#/$defs/quantity"},
+            "description": "a latitude range [low, high], e.g. ['0 deg', '70 deg']: the "
+                           "allocation holds at every latitude of it"}]},
         "gravity": {**_quantity("site.gravity"),
                     "description": ("an acceleration such as '9.81 m/s^2'; default: WGS-84 "
                                     "normal gravity (Somigliana) at the latitude")},

@@ -12,6 +12,7 @@ from __future__ import annotations
 import difflib
 import math
 import os
+import re
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
@@ -103,6 +104,17 @@ class Requirement:
     statistic: Literal["sigma", "bound"] = "sigma"
     confidence: float | None = None
     guard_band: float = 0.0
+    sec_latitude: bool = False
+    """``azimuth: X * sec(latitude)``: the requirement grows as 1/cos φ (IMO/ISO gyrocompass
+    form); ``azimuth`` is then its value at the operating point's latitude."""
+    base_azimuth: float | None = None
+    """X of the ``sec(latitude)`` form (rad); None for a plain requirement."""
+
+    def at_latitude(self, latitude: float) -> float:
+        """The required azimuth (rad) at ``latitude``: X·sec φ, or the plain value."""
+        if self.sec_latitude and self.base_azimuth is not None:
+            return self.base_azimuth / math.cos(latitude)
+        return self.azimuth
 
 
 @dataclass(frozen=True)
@@ -122,6 +134,11 @@ class Spec:
     warnings: list[str] = field(default_factory=list)
     overrides: tuple[str, ...] = ()
     """The ``--set FIELD=VALUE`` what-ifs applied to the file (reports say so)."""
+    latitude_range: tuple[float, float] | None = None
+    """``site.latitude: [low, high]`` (rad): the allocation holds over it; ``op.latitude`` is
+    the latitude the budget is shown at (the binding one, :mod:`gyroreq.solve.latitude_range`)."""
+    gravity_given: bool = False
+    """Whether ``site.gravity`` was stated (else normal gravity at each latitude)."""
 
     @property
     def sigma(self) -> float:
@@ -422,9 +439,10 @@ def _did_you_mean(word: str, choices: list[str]) -> str:
 
 def _build(raw: dict[str, Any], ctx: ErrorContext) -> Spec:
     try:
-        latitude, gravity, gravity_source = _site(raw["site"], ctx)
+        latitude_range = _latitude_range(raw["site"], ctx)
+        latitude, gravity, gravity_source = _site(raw["site"], ctx, latitude_range)
         op = _operating_point(raw["alignment"], latitude, gravity, ctx)
-        requirement = _requirement(raw.get("requirement"), ctx)
+        requirement = _requirement(raw.get("requirement"), ctx, latitude, latitude_range)
         options = _options(raw.get("model", {}), raw["alignment"], op, ctx,
                            requirement.statistic if requirement else "sigma")
         req_sigma = requirement.sigma if requirement else 1.0
@@ -434,7 +452,8 @@ def _build(raw: dict[str, Any], ctx: ErrorContext) -> Spec:
     return Spec(file=ctx.file, name=raw["name"], notes=raw.get("notes"), op=op,
                 options=options, requirement=requirement, sensors=sensors,
                 gravity_source=gravity_source, raw=raw, lines=ctx.lines,
-                warnings=ctx.warnings)
+                warnings=ctx.warnings, latitude_range=latitude_range,
+                gravity_given="gravity" in raw["site"])
 
 
 def _quantity(value: object, dotted: str) -> Converted:
@@ -455,7 +474,29 @@ def convert_quantity(value: object, dimension: str, *, field: str,
     return convert(value, dimension, field=field, example=example)
 
 
-def _site(site: dict[str, Any], ctx: ErrorContext) -> tuple[float, float, str]:
+def _latitude_range(site: dict[str, Any], ctx: ErrorContext) -> tuple[float, float] | None:
+    """``site.latitude: [low, high]`` in rad (None for one latitude); within ±90° exclusive."""
+    raw = site["latitude"]
+    if not isinstance(raw, list):
+        return None
+    low, high = (_quantity(v, "site.latitude").value_si for v in raw)
+    if not (abs(low) < math.pi / 2 and abs(high) < math.pi / 2):
+        raise ctx.error(f"gyrocompassing is impossible at the poles: a latitude range must stay "
+                        f"within ±90 deg, got {show_value(raw)}", "site.latitude")
+    if not low < high:
+        raise ctx.error(f"expected a range [low, high] with low < high, got {show_value(raw)}",
+                        "site.latitude")
+    return low, high
+
+
+def _site(site: dict[str, Any], ctx: ErrorContext,
+          latitude_range: tuple[float, float] | None = None) -> tuple[float, float, str]:
+    if latitude_range is not None:  # the end farther from the equator, until it is resolved
+        phi = max(latitude_range, key=abs)
+        if "gravity" in site:
+            return phi, _positive(_quantity(site["gravity"], "site.gravity"), "site.gravity",
+                                  ctx), "given"
+        return phi, normal_gravity(phi), NORMAL_GRAVITY_FORMULA
     latitude = _quantity(site["latitude"], "site.latitude")
     phi = latitude.value_si
     if not abs(phi) < math.pi / 2:
@@ -586,14 +627,28 @@ def _options(model: dict[str, Any], alignment: dict[str, Any], op: OperatingPoin
                         algorithm=algorithm, in_run=model.get("in_run", "ramp"))
 
 
-def _requirement(section: dict[str, Any] | None, ctx: ErrorContext) -> Requirement | None:
+SEC_LATITUDE = re.compile(r"^\s*(?P<base>.+?)\s*\*\s*sec\s*\(\s*latitude\s*\)\s*$")
+"""``requirement.azimuth: '0.75 deg * sec(latitude)'``: the one documented latitude form."""
+
+
+def _requirement(section: dict[str, Any] | None, ctx: ErrorContext, latitude: float = 0.0,
+                 latitude_range: tuple[float, float] | None = None) -> Requirement | None:
     if section is None:
         return None
-    azimuth = _positive(_quantity(section["azimuth"], "requirement.azimuth"),
-                        "requirement.azimuth", ctx)
-    if not azimuth < math.pi:
+    raw = section["azimuth"]
+    form = SEC_LATITUDE.match(raw) if isinstance(raw, str) else None
+    if isinstance(raw, str) and form is None and re.search(r"\b(sec|cos|latitude)\b", raw):
+        raise ctx.error(f"expected a quantity such as '3 arcmin', or the form "
+                        f"'0.75 deg * sec(latitude)', got {show_value(raw)}",
+                        "requirement.azimuth")
+    base = _positive(_quantity(form.group("base") if form else raw, "requirement.azimuth"),
+                     "requirement.azimuth", ctx)
+    azimuth = base / math.cos(latitude) if form else base
+    extreme = max(latitude_range, key=abs) if latitude_range else latitude
+    largest = base / math.cos(extreme) if form else base
+    if not largest < math.pi:
         raise ctx.error(f"expected an azimuth requirement below 180 deg, got "
-                        f"{show_value(section['azimuth'])}", "requirement.azimuth")
+                        f"{show_value(raw)}", "requirement.azimuth")
     statistic = section.get("statistic", "sigma")
     sigma = float(section.get("sigma", 1))
     confidence = None
@@ -609,7 +664,8 @@ def _requirement(section: dict[str, Any] | None, ctx: ErrorContext) -> Requireme
     guard = _fraction(section["guard_band"], "requirement.guard_band", ctx) \
         if "guard_band" in section else 0.0
     return Requirement(azimuth=azimuth, combine=section.get("combine", READINGS[statistic].combine),
-                       sigma=sigma, statistic=statistic, confidence=confidence, guard_band=guard)
+                       sigma=sigma, statistic=statistic, confidence=confidence, guard_band=guard,
+                       sec_latitude=form is not None, base_azimuth=base if form else None)
 
 
 def _fraction(raw: object, dotted: str, ctx: ErrorContext, open_interval: bool = False) -> float:

@@ -11,7 +11,7 @@ requirement (the paper's readiness time).
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -109,8 +109,12 @@ def display_unit(spec: Spec, section: AllocationSpec, term_id: str) -> str:
 
 
 def compute_allocation(spec: Spec, section: AllocationSpec | None = None,
-                       method: str = "auto") -> InverseResult:
+                       method: str = "auto",
+                       scales: Sequence[float] | None = None) -> InverseResult:
     """Balanced tolerances for ``spec``'s requirement (docs/model.md, "The inverse problem").
+
+    ``scales`` (one per scenario): scenario k must meet the target divided by scales[k] (a
+    latitude-dependent requirement; :mod:`gyroreq.solve.latitude_range`).
 
     Raises :class:`~gyroreq.errors.InfeasibleError` (exit 3) with a one-line message
     naming the terms whose floors and fixed values use up the budget, their shares
@@ -121,6 +125,8 @@ def compute_allocation(spec: Spec, section: AllocationSpec | None = None,
         raise ValueError("a spec without a requirement has no inverse problem")
     section = section or parse_allocation(spec)
     sens = scenario_sensitivities(spec, section)
+    if scales is not None:  # scenario k's requirement is the base one / scale_k
+        sens = sens * np.asarray(scales, dtype=float)[:, None]
     problem = build_problem(spec, section, sens)
     try:
         result = allocate(problem, method=method)  # type: ignore[arg-type]
