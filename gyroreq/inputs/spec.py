@@ -486,6 +486,10 @@ def _latitude_range(site: dict[str, Any], ctx: ErrorContext) -> tuple[float, flo
     if not low < high:
         raise ctx.error(f"expected a range [low, high] with low < high, got {show_value(raw)}",
                         "site.latitude")
+    far = math.degrees(max((low, high), key=abs))
+    ctx.warnings.append(f"{ctx.file or '<input>'}: site.latitude: a range; gyroreq report "
+                        f"allocates over it, while compare, check, simulate and sweep evaluate "
+                        f"φ = {far:g} deg (the end farther from the equator)")
     return low, high
 
 
