@@ -1,7 +1,10 @@
 """gyroreq: balanced inertial-sensor requirements for strapdown INS gyrocompassing.
 
-Public API: :func:`load_spec` (YAML path or mapping → validated spec) and
-:func:`budget` (spec → per-term azimuth-error budget as a pandas DataFrame).
+Public API (:mod:`gyroreq.api`): :func:`load_spec`, :func:`budget` (a DataFrame), and one
+function per command returning a labelled result with a DataFrame: :func:`allocate`,
+:func:`compare`, :func:`sweep`, :func:`simulate`, :func:`diff`, :func:`load_datasheet`.
+The full report of a spec is :func:`gyroreq.api.report` (``gyroreq.report`` is the
+rendering package).
 """
 
 from __future__ import annotations
@@ -15,7 +18,19 @@ if TYPE_CHECKING:
 
     from gyroreq.inputs.spec import Spec
 
-__all__ = ["__version__", "budget", "load_spec"]
+__all__ = ["__version__", "allocate", "budget", "compare", "diff", "load_datasheet", "load_spec",
+           "simulate", "sweep"]
+
+_API = ("allocate", "compare", "diff", "load_datasheet", "simulate", "sweep")
+
+
+def __getattr__(name: str) -> Any:
+    """The command functions of :mod:`gyroreq.api`, imported on first use (keeps the CLI light)."""
+    if name in _API:
+        from gyroreq import api
+
+        return getattr(api, name)
+    raise AttributeError(f"module 'gyroreq' has no attribute {name!r}")
 
 
 def load_spec(path_or_mapping: Any) -> Spec:
