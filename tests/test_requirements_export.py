@@ -76,3 +76,18 @@ def test_csv_cells_never_start_a_formula(tmp_path):
     cells = [c for row in csv.reader(io.StringIO(text)) for c in row]
     assert not any(c[:1] in ("=", "+", "@") for c in cells)
     assert any(c.startswith("'=1+2") for c in cells)
+
+
+@pytest.mark.parametrize("argv", [
+    ["report", str(BALANCED)],
+    ["compare", str(ROOT / "specs" / "compare-45N.yaml")],
+    ["sweep", str(BALANCED), "--over", "alignment.time", "--from", "2 min", "--to", "4 min",
+     "--steps", "2"],
+])
+def test_every_csv_carries_its_provenance(tmp_path, argv):
+    out = tmp_path / "x.csv"
+    main([*argv, "--format", "csv", "-o", str(out)])
+    rows = list(csv.DictReader(io.StringIO(out.read_text(encoding="utf-8"))))
+    digest = hashlib.sha256(open(argv[1], "rb").read()).hexdigest()
+    assert rows and all(r["tool"] == f"gyroreq {__version__}" and r["spec_sha256"] == digest
+                        and "10.20535" in r["reference"] for r in rows)

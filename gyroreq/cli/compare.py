@@ -39,6 +39,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from gyroreq.analyses.compare import candidates_from_paths, candidates_from_spec, compare
+    from gyroreq.analyses.reporting import provenance
     from gyroreq.errors import InputError
     from gyroreq.report.compare_document import compare_document
 
@@ -55,6 +56,7 @@ def run(args: argparse.Namespace) -> int:
     if args.procedures is None:
         result = compare(spec, candidates)
         document = compare_document(result)
+        document["provenance"] = provenance(spec)
         write_report(document, fmt, args)
         return 0 if result.any_met else 1
     from gyroreq.analyses.compare_procedures import compare_procedures, parse_procedures
@@ -69,5 +71,6 @@ def run(args: argparse.Namespace) -> int:
     assert base is not None
     document = compare_document(base)
     document["procedures"] = procedure_comparison_document(comparison)
+    document["provenance"] = provenance(spec)
     write_report(document, fmt, args)
     return 0 if comparison.any_met else 1

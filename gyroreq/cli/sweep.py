@@ -33,6 +33,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from gyroreq.analyses.reporting import provenance
     from gyroreq.analyses.sweep import SWEEPABLE, run_sweep
     from gyroreq.inputs.units import to_si
     from gyroreq.report.sweep_document import sweep_document
@@ -44,6 +45,7 @@ def run(args: argparse.Namespace) -> int:
     stop, _ = to_si(args.stop, dimension, field="--to", example=f"1 {unit}")
     sweep = run_sweep(spec, args.over, start, stop, args.steps, args.log)
     document = sweep_document(sweep)
+    document["provenance"] = provenance(spec)
     write_report(document, fmt, args)
     verdicts = [p["met"] for p in document["points"]]
     return 0 if all(v in (True, None) for v in verdicts) else 1

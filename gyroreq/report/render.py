@@ -190,7 +190,10 @@ def budget_plots(document: dict[str, Any], tr: Translator) -> dict[str, str]:
     validity = document.get("validity") or {}
     if validity.get("status") == "impossible":
         return {}  # no azimuth error means anything: nothing to draw
-    out = {"contributions": plots.contribution_bars(document, labels, tr)}
+    out = {"contributions": plots.contribution_bars(document, labels, tr),
+           "waterfall": plots.waterfall_plot(document, labels, tr)}
+    if any(t.get("ratio") for t in document["terms"]):
+        out["ratios"] = plots.ratio_plot(document, labels, tr)
     if "curves" in document:
         out["time"] = plots.time_plot(document, labels, tr)
         out["latitude"] = plots.latitude_plot(document, labels, tr)
@@ -201,12 +204,20 @@ def budget_plots(document: dict[str, Any], tr: Translator) -> dict[str, str]:
 
 def csv_rows(document: dict[str, Any]) -> list[dict[str, Any]]:
     """The CSV rows of a document, by its ``kind``: one per candidate for ``compare``, else
-    one per term."""
+    one per term; each row ends with the document's ``provenance`` (tool, spec_sha256,
+    reference) when it has one, so a row copied elsewhere still says where it came from."""
     if document.get("kind") == "compare":
-        return [compare_csv_row(c) for c in document["candidates"]]
-    if document.get("kind") == "sweep":
-        return [sweep_csv_row(p, document["field"], document["unit"]) for p in document["points"]]
-    return flatten_rows(document["terms"])
+        rows = [compare_csv_row(c) for c in document["candidates"]]
+    elif document.get("kind") == "sweep":
+        rows = [sweep_csv_row(p, document["field"], document["unit"]) for p in document["points"]]
+    else:
+        rows = flatten_rows(document["terms"])
+    prov = document.get("provenance")
+    if prov:
+        tail = {"tool": prov.get("tool"), "spec_sha256": prov.get("spec_sha256"),
+                "reference": prov.get("reference")}
+        rows = [{**row, **tail} for row in rows]
+    return rows
 
 
 def flatten_rows(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
