@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import hashlib
 import io
+from pathlib import Path
 import json
 
 import pytest
@@ -88,6 +89,6 @@ def test_every_csv_carries_its_provenance(tmp_path, argv):
     out = tmp_path / "x.csv"
     main([*argv, "--format", "csv", "-o", str(out)])
     rows = list(csv.DictReader(io.StringIO(out.read_text(encoding="utf-8"))))
-    digest = hashlib.sha256(open(argv[1], "rb").read()).hexdigest()
+    digest = hashlib.sha256(Path(argv[1]).read_bytes()).hexdigest()
     assert rows and all(r["tool"] == f"gyroreq {__version__}" and r["spec_sha256"] == digest
                         and "10.20535" in r["reference"] for r in rows)
