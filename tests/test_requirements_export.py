@@ -5,8 +5,8 @@ from __future__ import annotations
 import csv
 import hashlib
 import io
-from pathlib import Path
 import json
+from pathlib import Path
 
 import pytest
 import yaml
