@@ -13,6 +13,19 @@ from typing import Any
 STYLE = {"figure.figsize": (6.4, 3.4), "font.size": 9, "svg.fonttype": "none",
           "axes.grid": True, "grid.alpha": 0.3, "svg.hashsalt": "gyroreq"}
 
+_PALETTE = ("#1f77b4", "#aec7e8", "#ff7f0e", "#ffbb78", "#2ca02c", "#98df8a", "#d62728",
+            "#ff9896", "#9467bd", "#c5b0d5", "#8c564b", "#c49c94", "#e377c2", "#f7b6d2",
+            "#7f7f7f", "#c7c7c7", "#bcbd22", "#dbdb8d", "#17becf", "#9edae5")
+
+
+def term_color(term_id: str) -> str:
+    """One fixed colour per term id in every plot (the terms table's order on a 20-colour
+    palette)."""
+    from gyroreq.terms import TERM_IDS
+
+    index = TERM_IDS.index(term_id) if term_id in TERM_IDS else len(TERM_IDS)
+    return _PALETTE[index % len(_PALETTE)]
+
 
 def pyplot() -> Any:
     """matplotlib.pyplot on the Agg backend (imported here only, on first use)."""
@@ -41,7 +54,7 @@ def contribution_bars(doc: dict[str, Any], labels: dict[str, str], tr: Callable[
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(6.4, 0.28 * len(terms) + 1.0))
         values = [t["azimuth_error_arcmin"] for t in terms]
-        colors = ["#1f77b4" if t["group"] == "gyro" else "#ff7f0e" for t in terms]
+        colors = [term_color(t["id"]) for t in terms]
         bars = ax.barh([labels[t["id"]] for t in terms], values, color=colors)
         for bar, t in zip(bars, terms, strict=True):
             ax.annotate(f" {100 * t['share']:.1f} %", (bar.get_width(), bar.get_y() + bar.get_height() / 2),
@@ -64,7 +77,8 @@ def _curve_plot(curve: dict[str, Any], labels: dict[str, str], term_ids: list[st
         fig, ax = plt.subplots()
         ax.plot(curve["x"], curve["total_rss_arcmin"], color="black", lw=2, label=tr("plot_total"))
         for tid in term_ids:
-            ax.plot(curve["x"], curve["terms"][tid], lw=1, label=labels[tid])
+            values = [v if v > 0 else float("nan") for v in curve["terms"][tid]]  # masked, not clamped
+            ax.plot(curve["x"], values, lw=1, label=labels[tid], color=term_color(tid))
         if target is not None:
             ax.axhline(target, color="#d62728", ls="--", lw=1, label=tr("plot_target", target=f"{target:g}"))
         if at is not None:
@@ -117,4 +131,52 @@ def procedure_plot(doc: dict[str, Any], tr: Callable[..., str]) -> str:
         ax.set_xlabel(tr("axis_dwell"))
         ax.set_ylabel(tr("plot_delta_a", level=doc["statistical_level"]))
         ax.legend(fontsize=7, loc="best")
+        return figure_svg(fig)
+
+
+def waterfall_plot(doc: dict[str, Any], labels: dict[str, str], tr: Callable[..., str]) -> str:
+    """The RSS built up term by term (largest first) to the total, against the target: each
+    bar runs from the RSS of the larger terms to the RSS with this one added."""
+    plt = pyplot()
+    terms = sorted((t for t in doc["terms"] if (t["azimuth_error_arcmin"] or 0) > 0),
+                   key=lambda t: -t["azimuth_error_arcmin"])
+    req = doc.get("requirement")
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(figsize=(6.4, 0.28 * len(terms) + 1.2))
+        running = 0.0
+        names = []
+        for k, t in enumerate(terms):
+            after = (running**2 + t["azimuth_error_arcmin"] ** 2) ** 0.5
+            ax.barh(k, after - running, left=running, color=term_color(t["id"]))
+            ax.annotate(f" {after:.3g}′", (after, k), va="center", fontsize=7)
+            names.append(labels[t["id"]])
+            running = after
+        ax.set_yticks(range(len(terms)), names)
+        ax.invert_yaxis()
+        if req:
+            ax.axvline(req["azimuth_arcmin"], color="#d62728", ls="--", lw=1,
+                       label=tr("plot_target", target=f"{req['azimuth_arcmin']:g}"))
+        ax.set_xlabel(tr("plot_cumulative_rss", level=doc["statistical_level"]))
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), fontsize=7, ncol=2)
+        return figure_svg(fig)
+
+
+def ratio_plot(doc: dict[str, Any], labels: dict[str, str], tr: Callable[..., str],
+               limit: float = 10.0) -> str:
+    """Balanced tolerance / spec value per term on a log axis, with 1× and ``limit``× lines:
+    right of 1× the spec is tighter than the balance needs, right of ``limit``× over-specified."""
+    plt = pyplot()
+    terms = [t for t in doc["terms"] if t.get("ratio")]
+    terms.sort(key=lambda t: t["ratio"])
+    with plt.rc_context(STYLE):
+        fig, ax = plt.subplots(figsize=(6.4, 0.28 * len(terms) + 1.2))
+        ax.barh([labels[t["id"]] for t in terms], [t["ratio"] for t in terms],
+                color=[term_color(t["id"]) for t in terms])
+        for k, t in enumerate(terms):
+            ax.annotate(f" {t['ratio']:.3g}×", (t["ratio"], k), va="center", fontsize=7)
+        ax.set_xscale("log")
+        ax.axvline(1.0, color="black", lw=1, label=tr("plot_ratio_one"))
+        ax.axvline(limit, color="#d62728", ls="--", lw=1, label=tr("plot_ratio_limit", limit=f"{limit:g}"))
+        ax.set_xlabel(tr("plot_ratio_axis"))
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), fontsize=7, ncol=2)
         return figure_svg(fig)

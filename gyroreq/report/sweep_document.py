@@ -38,6 +38,17 @@ def sweep_document(sweep: Sweep) -> dict[str, Any]:
         "requirement": None if req is None else {"azimuth_arcmin": req.azimuth / ARCMIN,
                                                  "combine": req.combine, "sigma": req.sigma},
         "shown_terms": sweep.shown_terms,
+        "left_out": _left_out(sweep),
         "symbols": {t.id: f"{t.group} {t.symbol}" for t in TERMS},
         "points": points,
     }
+
+
+def _left_out(sweep: Sweep) -> list[dict[str, Any]]:
+    """The terms without a column, each with why: zero over the sweep, or under 1 % of the
+    largest term's peak (with its own peak, arcmin)."""
+    shown = set(sweep.shown_terms)
+    peaks = sweep.errors.max(axis=0) / ARCMIN
+    return [{"id": tid, "peak_arcmin": float(peaks[j]),
+             "reason": "zero" if peaks[j] == 0 else "below_one_percent"}
+            for j, tid in enumerate(TERM_IDS) if tid not in shown]

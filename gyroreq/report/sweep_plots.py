@@ -8,7 +8,7 @@ from typing import Any
 
 def sweep_svgs(doc: dict[str, Any], tr: Callable[..., str]) -> dict[str, str]:
     """{"sweep": SVG} drawn from the document's points (log ΔA; log x when log-spaced)."""
-    from gyroreq.report.plots import STYLE, figure_svg, pyplot
+    from gyroreq.report.plots import STYLE, figure_svg, pyplot, term_color
 
     plt = pyplot()
     xs = [p["x"] for p in doc["points"]]
@@ -18,17 +18,21 @@ def sweep_svgs(doc: dict[str, Any], tr: Callable[..., str]) -> dict[str, str]:
         key = "total_sum_arcmin" if combine == "sum" else "total_rss_arcmin"
         ax.plot(xs, [p[key] for p in doc["points"]], color="black", lw=2,
                 label=tr("total_sum") if combine == "sum" else tr("plot_total"))
-        for tid in doc["shown_terms"]:
-            ax.plot(xs, [max(p["terms"][tid], 1e-12) for p in doc["points"]], lw=1,
+        for tid in doc["shown_terms"]:  # a zero is masked (a gap), never clamped onto the log axis
+            ax.plot(xs, [p["terms"][tid] if p["terms"][tid] > 0 else float("nan")
+                         for p in doc["points"]], lw=1, color=term_color(tid),
                     label=f"{tid.split('.')[0]}: {tr.term_name(tid)}")
         if doc["requirement"]:
             target = doc["requirement"]["azimuth_arcmin"]
             ax.axhline(target, color="#d62728", ls="--", lw=1, label=tr("plot_target", target=f"{target:g}"))
+            for a, b in zip(doc["points"], doc["points"][1:], strict=False):  # verdict crossings
+                if a["met"] is not None and b["met"] is not None and a["met"] != b["met"]:
+                    ax.axvline((a["x"] + b["x"]) / 2, color="#7f7f7f", ls=":", lw=1)
         positive = all(x > 0 for x in xs)
         if positive and xs[-1] / xs[0] > 20:
             ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel(f"{doc['field']}, {doc['unit']}")
         ax.set_ylabel(tr("plot_delta_a", level=doc["statistical_level"]))
-        ax.legend(fontsize=7, loc="best")
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # outside the data
         return {"sweep": figure_svg(fig)}
