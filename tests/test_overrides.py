@@ -92,3 +92,20 @@ def test_bad_what_ifs_exit_2_with_one_line(tmp_path, capsys, option, fragment):
     line = one_line(capsys)
     assert "--set" in line and fragment in line, line
     assert not out.exists()
+
+
+def test_dpi_sets_the_png_resolution(tmp_path, capsys):
+    """A PNG written at --dpi 60 has half the pixels per side of one at --dpi 120."""
+    from PIL import Image
+
+    sizes = {}
+    for dpi in (60, 120):
+        png = tmp_path / f"h{dpi}.png"
+        assert main(["simulate", str(BALANCED), "--runs", "20", "--rate", "5", "--plot", str(png),
+                     "--dpi", str(dpi), "-o", str(tmp_path / "s.json")]) in (0, 1)
+        sizes[dpi] = Image.open(png).size
+    assert sizes[120][0] == 2 * sizes[60][0] and sizes[120][1] == 2 * sizes[60][1]
+    for bad in ("0", "5000", "nan"):
+        assert main(["simulate", str(BALANCED), "--runs", "5", "--plot", str(tmp_path / "x.png"),
+                     "--dpi", bad]) == 2
+        assert "--dpi" in one_line(capsys)

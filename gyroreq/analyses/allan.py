@@ -1158,7 +1158,8 @@ def figure_svg(analysis: AllanAnalysis, mask: AllanMask | None = None) -> str:
     return svg(allan_figure(analysis, mask))
 
 
-def write_png(analysis: AllanAnalysis, mask: AllanMask | None, path: str) -> None:
+def write_png(analysis: AllanAnalysis, mask: AllanMask | None, path: str,
+              dpi: float = 130.0) -> None:
     """The figure as a PNG at ``path`` (a plain file path: the caller writes atomically)."""
     from gyroreq.report.plots import STYLE, pyplot
 
@@ -1166,7 +1167,7 @@ def write_png(analysis: AllanAnalysis, mask: AllanMask | None, path: str) -> Non
     fig = allan_figure(analysis, mask)
     try:
         with plt.rc_context(STYLE):
-            fig.savefig(path, format="png", dpi=130, bbox_inches="tight", metadata={"Software": None})
+            fig.savefig(path, format="png", dpi=dpi, bbox_inches="tight", metadata={"Software": None})
     finally:
         plt.close(fig)
 

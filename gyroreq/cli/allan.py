@@ -50,6 +50,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="write the datasheet (.yaml) to FILE atomically instead of stdout")
     p.add_argument("--html", metavar="FILE", default=None, help="write an HTML page with the plot")
     p.add_argument("--png", metavar="FILE", default=None, help="write the plot as a PNG")
+    from gyroreq.cli.common import add_dpi_argument
+
+    add_dpi_argument(p, "the --png plot")
     p.add_argument("--vendor", default="unspecified", help="the datasheet's vendor")
     p.add_argument("--model", default=None, help="the datasheet's model (default: the log's name)")
     p.add_argument("--technology", choices=TECHNOLOGIES, default="other",
@@ -114,6 +117,9 @@ def run(args: argparse.Namespace) -> int:
         write_png,
     )
 
+    from gyroreq.cli.common import check_dpi
+
+    check_dpi(args.dpi)
     require_allantools()
     if not (args.rate > 0 and args.rate < float("inf")):
         raise InputError(f"expected a positive sample rate in Hz, got {args.rate:g}", field="--rate")
@@ -145,7 +151,8 @@ def run(args: argparse.Namespace) -> int:
     if args.html:
         outputs.append((args.html, _text_writer(html_page(analysis, document, mask)), "--html"))
     if args.png:
-        outputs.append((args.png, lambda tmp: write_png(analysis, mask, tmp), "--png"))
+        outputs.append((args.png, lambda tmp: write_png(analysis, mask, tmp, args.dpi or 130.0),
+                        "--png"))
     write_all(outputs)
     if stdout:
         sys.stdout.write(text)

@@ -63,6 +63,26 @@ def add_render_arguments(parser: argparse.ArgumentParser) -> None:
                              "doc, tr, term_name, lang, plots, standalone, version)")
 
 
+DPI_RANGE = (30.0, 1200.0)
+"""The resolutions ``--dpi`` accepts (dots per inch)."""
+
+
+def add_dpi_argument(parser: argparse.ArgumentParser, what: str) -> None:
+    """``--dpi N``: the resolution of a PNG the command writes (``what`` names it)."""
+    parser.add_argument("--dpi", type=float, default=None, metavar="N",
+                        help=f"resolution of {what} in dots per inch "
+                             f"({DPI_RANGE[0]:g}-{DPI_RANGE[1]:g}; default: matplotlib's)")
+
+
+def check_dpi(dpi: float | None) -> None:
+    """A ``--dpi`` outside :data:`DPI_RANGE` (or not finite) is an input error."""
+    import math
+
+    if dpi is not None and not (math.isfinite(dpi) and DPI_RANGE[0] <= dpi <= DPI_RANGE[1]):
+        raise InputError(f"expected {DPI_RANGE[0]:g} to {DPI_RANGE[1]:g} dots per inch, got "
+                         f"{dpi:g}", field="--dpi")
+
+
 def add_set_argument(parser: argparse.ArgumentParser) -> None:
     """``--set FIELD=VALUE`` (repeatable): a what-if on the spec, validated like the file."""
     parser.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE",

@@ -10,7 +10,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from gyroreq.cli.common import (
+    add_dpi_argument,
     add_report_arguments,
+    check_dpi,
     load_spec_and_warn,
     output_format,
     write_report,
@@ -52,6 +54,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--plot", metavar="FILE", default=None,
                    help="write the histogram (and the noise study's A(t)) to FILE (.png, .svg, .pdf)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    add_dpi_argument(p, "the --plot PNG")
     add_report_arguments(p, FORMATS, run)
 
 
@@ -111,6 +114,7 @@ def run(args: argparse.Namespace) -> int:
     if args.seed < 0:
         raise InputError(f"expected a non-negative integer, got {args.seed}", field="--seed")
     _check_plot(args.plot)
+    check_dpi(args.dpi)
     spec = load_spec_and_warn(args.spec, args.overrides)
     show = not args.no_progress and sys.stderr.isatty()
     progress = ProgressBar(sys.stderr, "simulate") if show else None
@@ -125,7 +129,7 @@ def run(args: argparse.Namespace) -> int:
 
         document["plot"] = args.plot
         try:
-            write_plot(document, args.plot)
+            write_plot(document, args.plot, dpi=args.dpi)
         except OSError as exc:
             raise output_error(args.plot, exc, "--plot") from None
     write_report(document, fmt, args)

@@ -55,8 +55,8 @@ def noise_axes(ax: Any, scenario: dict[str, Any], target: float) -> None:
     ax.legend(fontsize=7)
 
 
-def write_plot(doc: dict[str, Any], path: str | Path) -> None:
-    """Save the figure atomically (format from the suffix: png, svg, pdf)."""
+def write_plot(doc: dict[str, Any], path: str | Path, dpi: float | None = None) -> None:
+    """Save the figure atomically (format from the suffix: png, svg, pdf; ``dpi`` for PNG)."""
     plt = pyplot()
     study = doc.get("noise_study")
     panels = 1 + (len(study["scenarios"]) if study else 0)
@@ -70,7 +70,7 @@ def write_plot(doc: dict[str, Any], path: str | Path) -> None:
     target = Path(path)
     try:
         write_atomic_with(target, lambda tmp: fig.savefig(
-            tmp, format=(target.suffix[1:] or "png"),
+            tmp, format=(target.suffix[1:] or "png"), dpi=dpi or "figure",
             metadata={"Date": None} if target.suffix == ".svg" else None),
             option="--plot", suffix=target.suffix or ".png")
     finally:
