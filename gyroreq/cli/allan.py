@@ -116,7 +116,6 @@ def run(args: argparse.Namespace) -> int:
         require_allantools,
         write_png,
     )
-
     from gyroreq.cli.common import check_dpi
 
     check_dpi(args.dpi)
