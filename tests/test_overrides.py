@@ -81,7 +81,7 @@ def test_every_command_takes_the_what_if(tmp_path, capsys):
     ("candidates=catalogue:x", "candidates is a list"),
     ("allocation.scenarios.name=x", "allocation.scenarios is a list"),
     ("site.latitude=.nan", "expected a finite number"),
-    ("site.latitude=[1 deg, 2 deg]", "site.latitude"),
+    ("site.latitude=[1 deg, 2 deg, 3 deg]", "site.latitude"),
     ("site.latitude=95 deg", "poles"),
     ("alignment.positions=7", "unknown procedure"),
     ("site.latitude={a: 1", "--set"),

@@ -330,7 +330,8 @@ def test_bias_makes_indexing_win_and_the_report_shows_it(tmp_path):
     html = tmp_path / "r.html"
     main(["report", str(path), "--solve-for", "alignment.positions", "-o", str(html)])
     page = html.read_text(encoding="utf-8")
-    assert page.count("<svg") == 4 and 'id="plot-procedures"' in page and 'id="procedures"' in page
+    # contributions, waterfall, ΔA(T), ΔA(φ), ΔA against dwell per procedure, ratios
+    assert page.count("<svg") == 6 and 'id="plot-procedures"' in page and 'id="procedures"' in page
 
 
 def test_noise_study_refuses_a_multi_position_spec(tmp_path, capsys):

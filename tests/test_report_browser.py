@@ -27,7 +27,7 @@ def test_html_report_renders_in_chromium(tmp_path, browser, cyclone4_path, lang)
     assert rows[0].get_attribute("data-id") == "gyro.bias_repeatability"
     assert "4.20" in rows[0].text
     plots = browser.find_elements("css selector", "figure.plot svg")
-    assert len(plots) == 3
+    assert len(plots) == 5  # contributions, waterfall, ΔA(T), ΔA(φ), ratios
     for svg in plots:
         assert svg.size["width"] > 200 and svg.size["height"] > 100
     # every plot drew something: paths inside each SVG

@@ -73,9 +73,13 @@ def test_csv_flattens_the_published_values_into_columns(cyclone4_path, capsys):
     assert by_id["accel.quantization"]["published.text"] == ""
 
 
-def test_html_is_self_contained_with_three_svg_plots(tmp_path, cyclone4_path):
+def test_html_is_self_contained_with_its_svg_plots(tmp_path, cyclone4_path):
     _, html = report(tmp_path, cyclone4_path, "--format", "html")
-    assert html.count("<svg") == 3
+    # contributions, cumulative-RSS waterfall, ΔA(T), ΔA(φ), tolerance/value ratios (the
+    # paper's form has no procedures: no ΔA against dwell)
+    assert html.count("<svg") == 5
+    for key in ("contributions", "waterfall", "time", "latitude", "ratios"):
+        assert f'id="plot-{key}"' in html
     assert len(re.findall(r'<tr class="term', html)) == 11
     # no request to any other host: no external src/href, no @import, no url(http…)
     assert not re.search(r'(src|href)\s*=\s*"(https?:)?//', html)
@@ -234,3 +238,13 @@ def _report_json(spec) -> str:
     with contextlib.redirect_stdout(out):
         main(["report", str(spec), "--format", "json"])
     return out.getvalue()
+
+
+@pytest.mark.parametrize(("lang", "size"), [("en", "auto"), ("ru", "A4")])
+def test_html_has_a_print_stylesheet(tmp_path, cyclone4_path, lang, size):
+    _, html = report(tmp_path, cyclone4_path, "--format", "html", "--lang", lang)
+    assert f"@page {{ size: {size}; margin: 15mm; }}" in html
+    print_css = html[html.index("@media print"):]
+    for rule in ("thead { display: table-header-group; }", "tr.total { break-before: avoid; }",
+                 "white-space: nowrap", "tr.overspecified td { background: none !important;"):
+        assert rule in print_css, rule

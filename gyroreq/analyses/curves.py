@@ -81,9 +81,9 @@ def time_curve(op: OperatingPoint, options: ModelOptions, values_si: np.ndarray,
 
 def latitude_curve(op: OperatingPoint, options: ModelOptions, values_si: np.ndarray,
                    latitudes_deg: np.ndarray | None = None) -> Curve:
-    """ΔA against latitude, 0–80° (the paper's scope) by default."""
+    """ΔA against latitude, 0–80° (the paper's scope) in 2° steps by default."""
     if latitudes_deg is None:
-        latitudes_deg = np.linspace(0.0, 80.0, 81)
+        latitudes_deg = np.linspace(0.0, 80.0, 41)
     degrees = np.asarray(latitudes_deg, dtype=float)
     return _curve(op, options, values_si, "latitude", np.radians(degrees), degrees, "deg")
 
@@ -97,13 +97,13 @@ def procedure_curves(op: OperatingPoint, options: ModelOptions, values_si: np.nd
     """Total ΔA (RSS, arcmin) against the dwell time per position, for 1, 2 and 4 positions.
 
     Each procedure at dwell T_d runs for T = P·T_d + n_t·τ_i (the spec's time per turn);
-    default dwells 10 s … 4× the spec's longest dwell, log-spaced, 40 points. A procedure the
+    default dwells 10 s … 4× the spec's alignment time, log-spaced, 16 points. A procedure the
     spec's configuration cannot use is left out.
     """
     from gyroreq.model.dwells import single_axis_mode
 
     longest = op.alignment_time
-    dwells = np.geomspace(10.0, max(4 * longest, 40.0), 40) if dwells_s is None \
+    dwells = np.geomspace(10.0, max(4 * longest, 40.0), 16) if dwells_s is None \
         else np.asarray(dwells_s, dtype=float)
     totals: dict[str, list[float]] = {}
     times: dict[str, list[float]] = {}

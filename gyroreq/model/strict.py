@@ -55,9 +55,11 @@ ACCEL_SKEWS_SINGLE_AXIS = ((Y, X), (Y, Z))
 
 HEADING_GRID_STEP = math.radians(1.0)
 """The coarse heading grid of the ``atan2`` worst case (refined around each term's maximum)."""
+HEADING_MID_STEP = math.radians(0.1)
+"""The first refinement: within ±1 coarse step of each maximum."""
 HEADING_REFINE_STEP = math.radians(0.01)
-"""The fine grid within ±1 coarse step of each maximum: the worst case is then found to
-about (step/2)²·|s''|/2 ≈ 1e-8 relative, far inside the 1e-4 asked of it."""
+"""The second refinement, within ±1 mid step of each refined maximum: the worst case is then
+found to about (step/2)²·|s''|/2 ≈ 1e-8 relative, far inside the 1e-4 asked of it."""
 
 
 @dataclass(frozen=True)
@@ -573,22 +575,30 @@ def evaluation(op: OperatingPoint, options: ModelOptions) -> tuple[tuple[Case, .
     check (:mod:`gyroreq.model.validity`) share one evaluation. Do not modify the arrays.
 
     For a heading grid (``atan2``, one gyro indexed to three or more directions) at the
-    worst heading: the 1° grid of :func:`cases`, then for each term a 0.01° grid within
-    ±1° of its maximum (the union of all, so each term's maximum over the union is its
-    maximum over heading to ~1e-8). The linearisations do not depend on the alignment
-    time, so they are memoised apart (:func:`_linearized`): a readiness search re-uses them.
+    worst heading: the 1° grid of :func:`cases`, then for each term a 0.1° grid within ±1°
+    of its maximum, then a 0.01° grid within ±0.1° of the refined maximum (the union of all,
+    so each term's maximum over the union is its maximum over heading to ~1e-8). The
+    linearisations do not depend on the alignment time, so they are memoised apart
+    (:func:`_linearized`): a readiness search re-uses them.
     """
     algorithm = estimator(op, options)
-    base, lin = _linearized(_timeless(op), algorithm, None)
+    timeless = _timeless(op)
+    base, lin = _linearized(timeless, algorithm, None)
     if not heading_grid(op, algorithm):
         return base, lin
-    coarse = case_sensitivities(lin, op, options)
-    headings = np.array([c.heading for c in base])
-    # the first heading within 1e-9 of each term's maximum (a heading-independent term would
-    # otherwise pick its maximum by rounding noise, and the refinement would change with T)
-    top = coarse >= coarse.max(axis=0) * (1.0 - 1e-9)
-    best = tuple(float(h) for h in np.unique(headings[np.argmax(top, axis=0)]))
-    return _refined(_timeless(op), algorithm, best)
+    first = _maxima(base, case_sensitivities(lin, op, options))
+    mid_cases, mid = _refined(timeless, algorithm, first, ())
+    second = _maxima(mid_cases, case_sensitivities(mid, op, options))
+    return _refined(timeless, algorithm, first, second)
+
+
+def _maxima(case_list: Sequence[Case], sens: np.ndarray) -> tuple[float, ...]:
+    """The heading of each term's maximum: the first case within 1e-9 of it (a
+    heading-independent term would otherwise pick its maximum by rounding noise, and the
+    refinement would change with T)."""
+    headings = np.array([c.heading for c in case_list])
+    top = sens >= sens.max(axis=0) * (1.0 - 1e-9)
+    return tuple(float(h) for h in np.unique(headings[np.argmax(top, axis=0)]))
 
 
 def _timeless(op: OperatingPoint) -> OperatingPoint:
@@ -597,28 +607,34 @@ def _timeless(op: OperatingPoint) -> OperatingPoint:
 
 
 @lru_cache(maxsize=256)
-def _refined(op: OperatingPoint, algorithm: Algorithm,
-             best: tuple[float, ...]) -> tuple[tuple[Case, ...], Linearization]:
-    """The coarse cases and the fine grids around ``best``, one linearisation (memoised, so
-    its :func:`dwell_coefficients` are shared by every alignment time)."""
-    base, lin = _linearized(op, algorithm, None)
-    refined, extra = _linearized(op, algorithm, best)
-    arrays = [np.concatenate([getattr(lin, name), getattr(extra, name)])
+def _refined(op: OperatingPoint, algorithm: Algorithm, first: tuple[float, ...],
+             second: tuple[float, ...]) -> tuple[tuple[Case, ...], Linearization]:
+    """The coarse cases, the 0.1° grids around ``first`` and the 0.01° grids around
+    ``second``, one linearisation (memoised, so its :func:`dwell_coefficients` are shared by
+    every alignment time)."""
+    parts = [_linearized(op, algorithm, None),
+             _linearized(op, algorithm, first, HEADING_GRID_STEP, HEADING_MID_STEP)]
+    if second:
+        parts.append(_linearized(op, algorithm, second, HEADING_MID_STEP, HEADING_REFINE_STEP))
+    case_list = tuple(c for part, _ in parts for c in part)
+    lin = parts[0][1]
+    arrays = [np.concatenate([getattr(p, name) for _, p in parts])
               for name in ("gyro_gradient", "accel_gradient", "rate", "force")]
-    return base + refined, replace(lin, gyro_gradient=arrays[0], accel_gradient=arrays[1],
-                                   rate=arrays[2], force=arrays[3], spatial={})
+    return case_list, replace(lin, gyro_gradient=arrays[0], accel_gradient=arrays[1],
+                              rate=arrays[2], force=arrays[3], spatial={})
 
 
-@lru_cache(maxsize=256)
-def _linearized(op: OperatingPoint, algorithm: Algorithm,
-                around: tuple[float, ...] | None) -> tuple[tuple[Case, ...], Linearization]:
-    """The cases of :func:`cases` (``around`` None) or the fine grid within ±1° of each
-    heading in ``around``, and their linearisation."""
+@lru_cache(maxsize=512)
+def _linearized(op: OperatingPoint, algorithm: Algorithm, around: tuple[float, ...] | None,
+                half_width: float = 0.0, step: float = 0.0,
+                ) -> tuple[tuple[Case, ...], Linearization]:
+    """The cases of :func:`cases` (``around`` None) or the grids of ``step`` within
+    ±``half_width`` of each heading in ``around``, and their linearisation."""
     if around is None:
         case_list = list(cases(op, algorithm))
     else:
-        fine = np.concatenate([b + np.arange(-HEADING_GRID_STEP, HEADING_GRID_STEP + 1e-12,
-                                             HEADING_REFINE_STEP) for b in around])
+        fine = np.concatenate([b + np.arange(-half_width, half_width + 1e-12, step)
+                               for b in around])
         case_list = list(cases(op, algorithm, headings=list(fine)))
     return tuple(case_list), linearize(op, case_list, algorithm)
 

@@ -157,7 +157,8 @@ def waterfall_plot(doc: dict[str, Any], labels: dict[str, str], tr: Callable[...
             ax.axvline(req["azimuth_arcmin"], color="#d62728", ls="--", lw=1,
                        label=tr("plot_target", target=f"{req['azimuth_arcmin']:g}"))
         ax.set_xlabel(tr("plot_cumulative_rss", level=doc["statistical_level"]))
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), fontsize=7, ncol=2)
+        if req:
+            ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), fontsize=7, ncol=2)
         return figure_svg(fig)
 
 
