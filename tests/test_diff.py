@@ -87,3 +87,12 @@ def test_diff_refuses_a_compare_json(tmp_path, capsys):
     capsys.readouterr()
     assert main(["diff", str(BALANCED), str(cmp)]) == 2
     assert "compare document" in one_line(capsys)
+
+
+def test_html_diff(tmp_path):
+    new = variant(tmp_path, "worse", gyro__bias_repeatability="0.02 deg/h")
+    out = tmp_path / "d.html"
+    assert main(["diff", str(BALANCED), new, "-o", str(out)]) == 1
+    page = out.read_text(encoding="utf-8")
+    assert page.startswith("<!DOCTYPE html>") and 'data-id="gyro.bias_repeatability"' in page
+    assert 'class="verdict not-met"' in page and "met → not_met" in page

@@ -92,3 +92,12 @@ def test_every_csv_carries_its_provenance(tmp_path, argv):
     digest = hashlib.sha256(Path(argv[1]).read_bytes()).hexdigest()
     assert rows and all(r["tool"] == f"gyroreq {__version__}" and r["spec_sha256"] == digest
                         and "10.20535" in r["reference"] for r in rows)
+
+
+@pytest.mark.parametrize("fmt", ["md", "html", "tex"])
+def test_human_formats_carry_the_provenance(tmp_path, fmt):
+    out = tmp_path / f"r.{fmt}"
+    main(["report", str(BALANCED), "-o", str(out)])
+    text = out.read_text(encoding="utf-8")
+    assert hashlib.sha256(BALANCED.read_bytes()).hexdigest() in text
+    assert f"gyroreq {__version__}" in text and "10.20535/0203-3771342017130250" in text

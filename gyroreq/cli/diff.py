@@ -6,7 +6,7 @@ import argparse
 
 from gyroreq.cli.common import add_output_arguments, output_format, write_report
 
-FORMATS = ("md", "json")
+FORMATS = ("md", "html", "json")
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
