@@ -14,7 +14,7 @@ import math
 import numpy as np
 import pytest
 import yaml
-from conftest import one_line
+from conftest import ROOT, one_line
 
 from gyroreq.cli import main
 from gyroreq.inputs.spec import load_spec
@@ -30,14 +30,8 @@ SPEC = {
     "site": {"latitude": ["0 deg", "70 deg"]},
     "alignment": {"time": "6 min", "max_tilt": "5 deg", "heading": "30 deg"},
     "requirement": {"azimuth": "0.75 deg * sec(latitude)"},
-    "sensors": {
-        "gyro": {"bias_repeatability": "0.01 deg/h", "in_run_bias": "0.01 deg/h",
-                 "scale_factor": "10 ppm", "misalignment": "15 arcsec",
-                 "quantization": "0.5 arcsec", "random_walk": "0.001 deg/sqrt(h)"},
-        "accel": {"bias_repeatability": "1e-3 m/s^2", "in_run_bias": "3e-4 m/s^2",
-                  "scale_factor": "100 ppm", "misalignment": "15 arcsec",
-                  "quantization": "1e-4 m/s"},
-    },
+    # the Cyclone-4 sensor values, as the paper's spec states them
+    "sensors": yaml.safe_load((ROOT / "specs" / "cyclone4.yaml").read_text(encoding="utf-8"))["sensors"],
 }
 
 
