@@ -121,6 +121,9 @@ def run(args: argparse.Namespace) -> int:
     sim = simulate_spec(spec, args.runs, args.seed, args.rate, per_term=args.per_term,
                         workers=args.workers, progress=progress)
     document = simulation_document(sim)
+    from gyroreq.analyses.reporting import provenance
+
+    document["provenance"] = provenance(spec)
     if args.noise_study:
         document["noise_study"] = _noise_study(spec, args)
     if args.plot:
