@@ -63,7 +63,7 @@ def contribution_bars(doc: dict[str, Any], labels: dict[str, str], tr: Callable[
         if req:
             ax.axvline(req["azimuth_arcmin"], color="#d62728", ls="--", lw=1,
                        label=tr("plot_target", target=f"{req['azimuth_arcmin']:g}"))
-            ax.legend(loc="lower right", fontsize=7)
+            ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), fontsize=7)  # outside the bars
         ax.set_xlabel(tr("plot_delta_a", level=doc["statistical_level"]))
         ax.set_xlim(0, max([*values, req["azimuth_arcmin"] if req else 0]) * 1.25 or 1)
         return figure_svg(fig)
@@ -88,7 +88,7 @@ def _curve_plot(curve: dict[str, Any], labels: dict[str, str], term_ids: list[st
         ax.set_yscale("log")
         ax.set_xlabel(xlabel)
         ax.set_ylabel(tr("plot_delta_a", level=level))
-        ax.legend(fontsize=7, loc="best")
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # outside the data
         return figure_svg(fig)
 
 
@@ -130,7 +130,7 @@ def procedure_plot(doc: dict[str, Any], tr: Callable[..., str]) -> str:
         ax.set_yscale("log")
         ax.set_xlabel(tr("axis_dwell"))
         ax.set_ylabel(tr("plot_delta_a", level=doc["statistical_level"]))
-        ax.legend(fontsize=7, loc="best")
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # outside the data
         return figure_svg(fig)
 
 
