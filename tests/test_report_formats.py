@@ -248,3 +248,23 @@ def test_html_has_a_print_stylesheet(tmp_path, cyclone4_path, lang, size):
     for rule in ("thead { display: table-header-group; }", "tr.total { break-before: avoid; }",
                  "white-space: nowrap", "tr.overspecified td { background: none !important;"):
         assert rule in print_css, rule
+
+
+def test_markdown_names_cannot_shift_table_cells(tmp_path):
+    """A '|' or a line break in a name or a vendor stays inside its cell."""
+    import yaml as _yaml
+
+    sheet = _yaml.safe_load((ROOT / "specs" / "datasheets" / "honeywell-hg9900.yaml")
+                            .read_text(encoding="utf-8"))
+    sheet["vendor"] = "Evil | Vendor"
+    sheet["model"] = "X\nY"
+    path = tmp_path / "evil.yaml"
+    path.write_text(_yaml.safe_dump(sheet, allow_unicode=True), encoding="utf-8")
+    out = tmp_path / "c.md"
+    main(["compare", str(ROOT / "specs" / "balanced.yaml"), str(path), "-o", str(out)])
+    lines = out.read_text(encoding="utf-8").splitlines()
+    header = next(i for i, line in enumerate(lines) if line.startswith("| # |"))
+    cells = lines[header].count(" | ")
+    row = next(line for line in lines[header + 2:] if "Evil" in line)
+    assert "Evil \\| Vendor X Y" in row
+    assert row.replace("\\|", "").count(" | ") == cells

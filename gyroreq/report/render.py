@@ -149,7 +149,17 @@ def _environment(fmt: str, folder: str | None = None, sandboxed: bool = False) -
         # LaTeX uses {# … } freely: move jinja2 comments out of its way; escape every output.
         options.update(comment_start_string="((#", comment_end_string="#))",
                        finalize=_finalize_tex)
+    if fmt == "md":
+        options.update(finalize=_finalize_md)
     return _configure(cls(**options))
+
+
+def _finalize_md(value: object) -> object:
+    """Markdown output: a ``|`` in a value (a name, a vendor) is escaped so that it cannot
+    shift a table's cells, and a line break becomes a space so that it cannot end a row."""
+    if isinstance(value, str):
+        return value.replace("|", "\\|").replace("\r\n", " ").replace("\n", " ").replace("\r", " ")
+    return value
 
 
 def _context(document: dict[str, Any], fmt: str, lang: str, standalone: bool) -> dict[str, Any]:
