@@ -13,6 +13,10 @@ from typing import TYPE_CHECKING, Any
 
 __version__ = "0.1.0"
 
+CITATION = ("Davydov O., Dudko O. (2017), DOI 10.20535/0203-3771342017130250; "
+            "gyroreq docs/model.md")
+"""The method's reference, carried by every output (provenance)."""
+
 if TYPE_CHECKING:
     import pandas as pd
 

@@ -60,3 +60,15 @@ def one_line(capsys: pytest.CaptureFixture[str]) -> str:
     assert len(lines) == 1, err
     assert "Traceback" not in err
     return lines[0]
+
+
+def datasheet_with(tmp_path: Path, name: str = "sheet.yaml", **fields: object) -> Path:
+    """The bundled HG9900 datasheet with top-level ``fields`` replaced, written to ``tmp_path``."""
+    import yaml
+
+    sheet = yaml.safe_load((ROOT / "specs" / "datasheets" / "honeywell-hg9900.yaml")
+                           .read_text(encoding="utf-8"))
+    sheet.update(fields)
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump(sheet, allow_unicode=True), encoding="utf-8")
+    return path

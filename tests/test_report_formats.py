@@ -252,14 +252,9 @@ def test_html_has_a_print_stylesheet(tmp_path, cyclone4_path, lang, size):
 
 def test_markdown_names_cannot_shift_table_cells(tmp_path):
     """A '|' or a line break in a name or a vendor stays inside its cell."""
-    import yaml as _yaml
+    from conftest import datasheet_with
 
-    sheet = _yaml.safe_load((ROOT / "specs" / "datasheets" / "honeywell-hg9900.yaml")
-                            .read_text(encoding="utf-8"))
-    sheet["vendor"] = "Evil | Vendor"
-    sheet["model"] = "X\nY"
-    path = tmp_path / "evil.yaml"
-    path.write_text(_yaml.safe_dump(sheet, allow_unicode=True), encoding="utf-8")
+    path = datasheet_with(tmp_path, vendor="Evil | Vendor", model="X\nY")
     out = tmp_path / "c.md"
     main(["compare", str(ROOT / "specs" / "balanced.yaml"), str(path), "-o", str(out)])
     lines = out.read_text(encoding="utf-8").splitlines()

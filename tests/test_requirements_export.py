@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from conftest import ROOT, one_line
+from conftest import ROOT, datasheet_with, one_line
 
 from gyroreq import __version__
 from gyroreq.cli import main
@@ -65,12 +65,7 @@ def test_no_requirement_is_an_input_error(tmp_path, capsys):
 
 def test_csv_cells_never_start_a_formula(tmp_path):
     """A datasheet vendor '=1+2' reaches the compare CSV as text, not as a formula."""
-    sheet = yaml.safe_load((ROOT / "specs" / "datasheets" / "honeywell-hg9900.yaml")
-                           .read_text(encoding="utf-8"))
-    sheet["vendor"] = "=1+2"
-    sheet["model"] = "@SUM(A1)"
-    path = tmp_path / "evil.yaml"
-    path.write_text(yaml.safe_dump(sheet, allow_unicode=True), encoding="utf-8")
+    path = datasheet_with(tmp_path, vendor="=1+2", model="@SUM(A1)")
     out = tmp_path / "c.csv"
     main(["compare", str(BALANCED), str(path), "--format", "csv", "-o", str(out)])
     text = out.read_text(encoding="utf-8")

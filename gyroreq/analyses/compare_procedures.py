@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from gyroreq.analyses.compare import Candidate, CandidateResult, CompareResult, compare
 from gyroreq.errors import InputError
@@ -60,14 +60,14 @@ def _key(result: CandidateResult) -> tuple[float, float]:
 def compare_procedures(spec: Spec, candidates: Sequence[Candidate],
                        names: Sequence[str]) -> ProcedureComparison:
     """Compare ``candidates`` under each named procedure (see the module docstring)."""
-    procedures = [replace(named_procedure(n), index_time=spec.op.procedure.index_time)
-                  for n in names]
+    variants = [spec_with_procedure(spec, named_procedure(n)) for n in names]
+    procedures = [v.op.procedure for v in variants]
     results: list[CompareResult | None] = []
     reasons: list[str | None] = []
-    for procedure in procedures:
+    for variant, procedure in zip(variants, procedures, strict=True):
         why = unavailable_reason(spec, procedure)
         reasons.append(why)
-        results.append(None if why else compare(spec_with_procedure(spec, procedure), candidates))
+        results.append(None if why else compare(variant, candidates))
     assessed = [k for k, r in enumerate(results) if r is not None]
     if not assessed:
         raise InputError("none of the procedures applies to this spec: "

@@ -132,14 +132,13 @@ def provenance(spec: Spec) -> dict[str, Any]:
     import hashlib
     from pathlib import Path
 
-    from gyroreq import __version__
-    from gyroreq.report.requirements import REFERENCE
+    from gyroreq import CITATION, __version__
 
     digest = None
     if spec.file and Path(spec.file).is_file():
         digest = hashlib.sha256(Path(spec.file).read_bytes()).hexdigest()
     return {"tool": f"gyroreq {__version__}", "spec_sha256": digest,
-            "overrides": list(spec.overrides), "reference": REFERENCE}
+            "overrides": list(spec.overrides), "reference": CITATION}
 
 
 def _procedures(spec: Spec, *, design: bool) -> dict[str, Any]:

@@ -166,10 +166,6 @@ def write_report(document: dict[str, Any], fmt: str, args: argparse.Namespace) -
         from gyroreq.report.output import emit
         from gyroreq.report.reqif_export import reqif_text
 
-        if "allocation" not in document:
-            raise InputError("--format reqif writes the balanced tolerances as requirements: the "
-                             "spec needs a requirement", file=document.get("file"),
-                             field="requirement")
         emit(reqif_text(document), args.output)
         return
     if template is not None:

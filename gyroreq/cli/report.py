@@ -53,10 +53,10 @@ def run(args: argparse.Namespace) -> int:
                                  f"{len(found)} (see gyroreq example)", field="--sensors")
             sheet = str(found[0])
         spec = spec_with_datasheet(spec, load_datasheet(sheet))
-    if fmt == "reqs" and spec.requirement is None:
+    if fmt in ("reqs", "reqif") and spec.requirement is None:
         from gyroreq.errors import InputError
 
-        raise InputError("--format reqs writes the balanced tolerances as requirements: the spec "
+        raise InputError(f"--format {fmt} writes the balanced tolerances as requirements: the spec "
                          "needs a requirement (e.g. requirement: {azimuth: 3 arcmin})",
                          file=spec.file, field="requirement")
     report = build_report(spec, with_curves=needs_curves(fmt, args.template),

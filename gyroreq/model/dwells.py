@@ -100,8 +100,7 @@ def single_axis_mode(procedure: Procedure) -> str:
     :func:`gyroreq.model.alignment.azimuth_single_axis_indexed`.
     Raises ``ValueError`` for directions that separate neither (e.g. 0° and 90°).
     """
-    distinct = {round(math.remainder(a, 2 * math.pi), 9) for a in procedure.angles}
-    if len(distinct) == 1:
+    if not procedure.indexed:
         return "plain"
     h = _design(procedure)
     if np.linalg.matrix_rank(h) == 3:

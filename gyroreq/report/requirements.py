@@ -14,12 +14,9 @@ import csv
 import io
 from typing import Any
 
+from gyroreq import CITATION as REFERENCE
 from gyroreq.numbers import format_number
 from gyroreq.report.formats import spreadsheet_safe
-
-REFERENCE = ("Davydov O., Dudko O. (2017), DOI 10.20535/0203-3771342017130250; "
-             "gyroreq docs/model.md")
-"""The method's reference, carried on every row."""
 
 VERIFICATION: dict[str, str] = {
     "bias_repeatability": "turn-on to turn-on test: 1σ of the bias over repeated turn-ons "

@@ -68,21 +68,21 @@ def assess_procedures(spec: Spec, names: tuple[str, ...] = DESIGN_CANDIDATES, *,
                       readiness: bool = True, allocation: bool = True) -> list[ProcedureOption]:
     """Each named procedure applied to ``spec``: readiness time and/or balanced tolerances."""
     out = []
+    section = parse_allocation(spec) if allocation and spec.requirement is not None else None
     for name in names:
-        procedure = replace(named_procedure(name), index_time=spec.op.procedure.index_time)
+        variant = spec_with_procedure(spec, named_procedure(name))
+        procedure = variant.op.procedure
         why = unavailable_reason(spec, procedure)
         if why is not None:
             out.append(ProcedureOption(procedure, unavailable=why))
             continue
-        variant = spec_with_procedure(spec, procedure)
         ready = solve_readiness(variant) if readiness and spec.sensors else None
         alloc = None
-        if allocation and spec.requirement is not None:
-            section = parse_allocation(spec)
-            section = replace(section, scenarios=tuple(
+        if section is not None:
+            turned = replace(section, scenarios=tuple(
                 replace(s, op=s.op.with_(procedure=procedure)) for s in section.scenarios))
             try:
-                alloc = compute_allocation(variant, section)
+                alloc = compute_allocation(variant, turned)
             except (InfeasibleError, InputError) as err:
                 out.append(ProcedureOption(procedure, ready, unavailable=str(err)))
                 continue
