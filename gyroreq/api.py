@@ -44,7 +44,7 @@ class Result:
 def _spec(spec: SpecLike, overrides: Sequence[str] = ()) -> Spec:
     if isinstance(spec, Spec) and not overrides:
         return spec
-    return load_spec(spec, overrides=overrides)  # type: ignore[arg-type]
+    return load_spec(spec, overrides=overrides)
 
 
 def _frame(rows: Sequence[dict[str, Any]], index: str | None, attrs: dict[str, Any]) -> pd.DataFrame:
@@ -181,7 +181,7 @@ def load_datasheet(path: str | Mapping[str, Any]) -> Result:
     :class:`~gyroreq.inputs.datasheet.Datasheet` in ``extra['datasheet']``."""
     from gyroreq.inputs.datasheet import load_datasheet as _load
 
-    sheet: Datasheet = _load(path)  # type: ignore[arg-type]
+    sheet: Datasheet = _load(path)
     rows = [{"id": v.term_id, "value": v.value, "unit": v.unit, "as_published": v.as_published,
              "statistic": v.statistic, "level": v.level, "kind": v.kind, "factor": v.factor,
              "value_si": v.value_si, "term_si": v.term_si, "evidence": v.evidence,

@@ -257,9 +257,9 @@ def read_log(path: str | os.PathLike[str]) -> Log:
                 if ncols > 3 and data.shape[0] in (1, 3) else "")
         raise InputError(f"{ncols} columns; expected 1 (one axis) or 3 (x, y, z){hint}", file=name,
                          field="columns", line=first or None)
-    names = tuple(names) if names else tuple(f"column {i + 1}" for i in range(ncols))
-    axes = _axes_of(names) if header else AXES[:ncols]
-    log = Log(file=name, data=data, axes=axes, names=names, header=header, sha256=digest,
+    columns = tuple(names) if names else tuple(f"column {i + 1}" for i in range(ncols))
+    axes = _axes_of(columns) if header else AXES[:ncols]
+    log = Log(file=name, data=data, axes=axes, names=columns, header=header, sha256=digest,
               first_line=first)
     if log.n_samples < MIN_SAMPLES:
         raise InputError(f"{log.n_samples} samples; the fit needs at least {MIN_SAMPLES} "
@@ -760,7 +760,7 @@ def _weighted_nnls(tau: np.ndarray, y: np.ndarray, m: np.ndarray, n_phase: int, 
             break
     nu = np.array([edf(int(a), int(mi), n_phase) for a, mi in zip(alpha, m, strict=True)])
     sd = sigma2 * np.sqrt(2.0 / nu)
-    values = dict(zip(names, c, strict=True))
+    values = {k: float(v) for k, v in zip(names, c, strict=True)}
     R = adev_correlation(m, tau0, values)
     X = A / sd[:, None]
     cov = _sandwich(X, R, c > 0)

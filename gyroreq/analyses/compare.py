@@ -134,7 +134,7 @@ def candidates_from_spec(spec: Spec) -> list[Candidate]:
     out: list[Candidate] = []
     for i, item in enumerate(spec.raw.get("candidates", [])):
         dotted = f"candidates[{i}]"
-        where = {"file": spec.file, "line": spec.lines.get(dotted), "field": dotted}
+        where: dict[str, Any] = {"file": spec.file, "line": spec.lines.get(dotted), "field": dotted}
         if isinstance(item, str):
             paths = expand_paths(item, base=base)
             if not paths:

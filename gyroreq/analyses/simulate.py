@@ -324,7 +324,8 @@ class RunErrors:
             matrix = np.zeros((self.runs, 3, 3)) if current is None else current.copy()
             for c, (i, j) in enumerate(pairs):
                 matrix[:, i, j] = np.asarray(value)[:, c]
-            triad = replace(triad, **{name: matrix})
+            triad = replace(triad, skew=matrix) if name == "skew" else \
+                replace(triad, g_sensitivity=matrix)
         else:
             name = {"bias_repeatability": "bias", "in_run_bias": "drift", "scale_factor": "scale"}[kind]
             arr = getattr(triad, name).copy()

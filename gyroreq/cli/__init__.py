@@ -10,6 +10,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 from importlib import import_module
+from typing import NoReturn
 
 from gyroreq import __version__
 from gyroreq.cli.common import refuse_overwriting_inputs
@@ -21,7 +22,7 @@ COMMANDS = ("report", "check", "compare", "schema", "simulate", "sweep", "exampl
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # usage errors are input errors: exit 2, one line
+    def error(self, message: str) -> NoReturn:  # usage errors are input errors: exit 2, one line
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 

@@ -236,7 +236,7 @@ def quantity_si(value: object, term_id: str, dotted: str, req_sigma: float,
     if converted.value < 0:
         raise where.error(f"expected a non-negative value (a tolerance is a magnitude), "
                           f"got {value!r}", dotted)
-    return to_level(converted.value_si, sigma, req_sigma), converted.unit  # type: ignore[arg-type]
+    return to_level(converted.value_si, sigma, req_sigma), converted.unit
 
 
 def _fixed(section: object, spec: Spec, where: _Where, literal_free: set[str],

@@ -339,7 +339,10 @@ def kalibr_from_terms(values: Mapping[str, float], *, update_rate: float | None,
     if not rostopic.strip():
         raise InputError(f"expected a ROS topic name such as '{DEFAULT_ROSTOPIC}'",
                          field="--rostopic")
-    return KalibrImu(**numbers, accelerometer_random_walk=float(accelerometer_random_walk),
+    return KalibrImu(accelerometer_noise_density=numbers["accelerometer_noise_density"],
+                     gyroscope_noise_density=numbers["gyroscope_noise_density"],
+                     gyroscope_random_walk=numbers["gyroscope_random_walk"],
+                     accelerometer_random_walk=float(accelerometer_random_walk),
                      update_rate=float(update_rate), rostopic=rostopic, file=file)
 
 

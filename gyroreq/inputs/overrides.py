@@ -118,7 +118,7 @@ def _properties(node: dict[str, Any], defs: dict[str, Any]) -> dict[str, Any]:
 def _property(node: dict[str, Any], key: str, defs: dict[str, Any]) -> dict[str, Any] | None:
     props = _properties(node, defs)
     if key in props:
-        return props[key]  # type: ignore[no-any-return]
+        return props[key]
     extra = node.get("additionalProperties")
     return extra if isinstance(extra, dict) else None
 

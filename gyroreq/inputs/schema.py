@@ -346,7 +346,7 @@ def datasheet_schema() -> dict[str, Any]:
                                            "the vendor document itself was not available"),
             }, required=["title", "url", "revision", "date"]),
             "notes": {"type": "string"},
-            "sigma_map": _object({k: level for k in LEVELS if k not in NUMERIC_LEVELS},
+            "sigma_map": _object({str(k): level for k in LEVELS if k not in NUMERIC_LEVELS},
                                  description="the numeric level each of 'max', 'typ', "
                                              "'unstated' stands for in this datasheet"),
             "sensors": _datasheet_sensors(),

@@ -345,7 +345,7 @@ def _missing_key(err: Any, dotted: str, ctx: ErrorContext) -> InputError:
 
 def _wrong_type(err: Any, dotted: str, ctx: ErrorContext) -> InputError:
     types = err.validator_value if isinstance(err.validator_value, list) else [err.validator_value]
-    words = " or ".join(_TYPE_WORDS.get(t, t) for t in types)
+    words = " or ".join(_TYPE_WORDS.get(str(t), str(t)) for t in types)
     if dotted == ctx.version_key:
         words = f"the format version {ctx.version} (an integer)"
     return ctx.error(f"expected {words}, got {show_value(err.instance)}", dotted)

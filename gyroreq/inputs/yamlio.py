@@ -33,7 +33,7 @@ _BaseLoader: type = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 """libyaml's safe loader when PyYAML was built with it (≈ 10× faster), else the pure one."""
 
 
-class _SafeLoader(_BaseLoader):  # type: ignore[misc, valid-type]
+class _SafeLoader(_BaseLoader):
     """SafeLoader that also reads exponent floats without a dot (``1e-3``) as floats."""
 
     yaml_implicit_resolvers: ClassVar[dict[str, list]] = {
@@ -96,6 +96,7 @@ def parse_value(text: str, *, option: str) -> object:
         data, _ = _parse(f"value: {text}\n", file=option)
     except InputError as err:
         raise InputError(err.message, field=option) from None
+    assert isinstance(data, dict)  # the text is "value: …", a mapping by construction
     return data.get("value")
 
 

@@ -148,7 +148,7 @@ def _evaluate(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.nd
     if error >= op.horizontal_earth_rate:
         return TermCheck(term_id, first_order, None, error)
     estimate = _estimate(op, algorithm, case, rate_e, force_e, truth)
-    return TermCheck(term_id, first_order, float(alignment.wrap_angle(estimate - truth)), error)
+    return TermCheck(term_id, first_order, float(alignment.wrap_angle(np.asarray(estimate - truth))), error)
 
 
 def horizontal_rate_error(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.ndarray,

@@ -117,10 +117,10 @@ def procedures_document(options: list[ProcedureOption], total_time: float, spec_
         values, unbounded = [], []
         for o in options:
             by_id = {t.id: t for t in o.allocation.terms} if o.allocation is not None else {}
-            t = by_id.get(tid)
-            finite = t is not None and math.isfinite(t.tolerance_si)
-            values.append(t.tolerance if finite and t is not None else None)
-            unbounded.append(t is not None and not finite)
+            term = by_id.get(tid)
+            finite = term is not None and math.isfinite(term.tolerance_si)
+            values.append(term.tolerance if finite and term is not None else None)
+            unbounded.append(term is not None and not finite)
         tolerances.append({"id": tid, "unit": units[tid], "values": values, "unbounded": unbounded})
     return {"spec": spec_name, "best": best.procedure.name if best is not None else None,
             "rows": rows, "tolerances": tolerances}

@@ -163,7 +163,7 @@ def noise_study_document(scenarios: list[Scenario], config: NoiseStudyConfig, ev
     index = int(np.searchsorted(scenarios[0].times, evaluated_at - 1e-9))
     index = min(index, scenarios[0].times.size - 1)
     for sc in scenarios:
-        methods = []
+        methods: list[dict[str, Any]] = []
         for m in sc.methods:
             delta, mean = m.delta, m.mean
             methods.append({

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Any
 
+from gyroreq.report.i18n import Translator
 
-def sweep_svgs(doc: dict[str, Any], tr: Callable[..., str]) -> dict[str, str]:
+
+def sweep_svgs(doc: dict[str, Any], tr: Translator) -> dict[str, str]:
     """{"sweep": SVG} drawn from the document's points (log ΔA; log x when log-spaced)."""
     from gyroreq.report.plots import STYLE, figure_svg, pyplot, term_color
 

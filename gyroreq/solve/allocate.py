@@ -151,7 +151,7 @@ class LinearConstraint:
     name: str = ""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False, eq=False)
 class AllocationProblem:
     """An inverse problem in SI; arrays are in term order, length n.
 
@@ -159,25 +159,35 @@ class AllocationProblem:
     same tolerances must all satisfy. ``free`` marks the terms to optimise (default: all);
     the others are held at ``values`` (SI). ``lower``/``upper`` are floors and ceilings of
     free terms (default 0 and ∞), ``weights`` w_i > 0 (default 1). ``names`` label terms in
-    messages and ``scenario_names`` scenarios. After construction every array field is
-    a float (or bool) ndarray and ``sensitivities`` is 2-D.
+    messages and ``scenario_names`` scenarios.
+
+    The constructor takes anything array-like (or ``None`` for a default) and stores
+    the normalised form: every array attribute is a float (or bool) ndarray of length n,
+    ``sensitivities`` is K×n and the names are tuples, so the solvers read typed fields.
     """
 
-    sensitivities: ArrayLike
+    sensitivities: np.ndarray
     target: float
-    free: ArrayLike | None = None
-    values: ArrayLike | None = None
-    lower: ArrayLike | None = None
-    upper: ArrayLike | None = None
-    weights: ArrayLike | None = None
-    combine: Combine = "rss"
-    objective: Objective = "balanced"
-    constraints: tuple[LinearConstraint, ...] = ()
-    names: tuple[str, ...] | None = None
-    scenario_names: tuple[str, ...] | None = None
+    free: np.ndarray
+    values: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    weights: np.ndarray
+    combine: Combine
+    objective: Objective
+    constraints: tuple[LinearConstraint, ...]
+    names: tuple[str, ...]
+    scenario_names: tuple[str, ...]
 
-    def __post_init__(self) -> None:
-        sens = np.atleast_2d(np.asarray(self.sensitivities, dtype=float))
+    def __init__(self, sensitivities: ArrayLike, target: float,
+                 free: ArrayLike | None = None, values: ArrayLike | None = None,
+                 lower: ArrayLike | None = None, upper: ArrayLike | None = None,
+                 weights: ArrayLike | None = None, combine: Combine = "rss",
+                 objective: Objective = "balanced",
+                 constraints: Sequence[LinearConstraint] = (),
+                 names: Sequence[str] | None = None,
+                 scenario_names: Sequence[str] | None = None) -> None:
+        sens = np.atleast_2d(np.asarray(sensitivities, dtype=float))
         n = sens.shape[1]
 
         def vector(value: ArrayLike | None, default: float, dtype: Any = float) -> np.ndarray:
@@ -189,15 +199,18 @@ class AllocationProblem:
 
         put = object.__setattr__
         put(self, "sensitivities", sens)
-        put(self, "free", vector(self.free, True, bool))
-        put(self, "values", vector(self.values, 0.0))
-        put(self, "lower", vector(self.lower, 0.0))
-        put(self, "upper", vector(self.upper, math.inf))
-        put(self, "weights", vector(self.weights, 1.0))
-        put(self, "constraints", tuple(self.constraints))
-        put(self, "names", tuple(self.names) if self.names is not None
+        put(self, "target", target)
+        put(self, "free", vector(free, True, bool))
+        put(self, "values", vector(values, 0.0))
+        put(self, "lower", vector(lower, 0.0))
+        put(self, "upper", vector(upper, math.inf))
+        put(self, "weights", vector(weights, 1.0))
+        put(self, "combine", combine)
+        put(self, "objective", objective)
+        put(self, "constraints", tuple(constraints))
+        put(self, "names", tuple(names) if names is not None
             else tuple(f"x{i}" for i in range(n)))
-        put(self, "scenario_names", tuple(self.scenario_names) if self.scenario_names is not None
+        put(self, "scenario_names", tuple(scenario_names) if scenario_names is not None
             else tuple(f"scenario {k}" for k in range(sens.shape[0])))
         self._validate()
 
