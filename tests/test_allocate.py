@@ -376,7 +376,7 @@ def test_extra_linear_constraint_closed_form():
 
 def test_method_choice():
     assert choose_method(AllocationProblem([1, 2], 1.0)) == "exact"
-    assert choose_method(AllocationProblem([1, 2], 1.0, objective="reciprocal-cost")) == "clarabel"
+    assert choose_method(AllocationProblem([1, 2], 1.0, objective="reciprocal-cost")) == "exact"
     assert choose_method(AllocationProblem([[1, 2], [2, 1]], 1.0)) == "clarabel"
 
 

@@ -181,10 +181,10 @@ allocation:
     assert sum(e["shadow_price"] for e in totals) == pytest.approx(alloc["budget_shadow_price"])
 
 
-def test_reciprocal_cost_goes_through_clarabel(tmp_path):
+def test_reciprocal_cost_with_one_scenario_takes_the_exact_path(tmp_path):
     path = write_spec(tmp_path, "\nallocation: {objective: reciprocal-cost}\n")
     inv = compute_allocation(load_spec(path))
-    assert inv.allocation.method == "clarabel"
+    assert inv.allocation.method == "exact"  # separable KKT; Clarabel only where it is needed
     # equal weights: the same balanced answer
     assert all(t.contribution == pytest.approx(inv.terms[0].contribution, rel=1e-9)
                for t in inv.terms)

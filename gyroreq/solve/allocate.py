@@ -78,7 +78,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any, Literal
 
@@ -587,7 +587,9 @@ def _assemble(problem: AllocationProblem, norm: _Normalised, y: np.ndarray, pi: 
     value, own = _objective_terms(problem.objective, norm.w, y)
     # Prices of Σ w·log x scale with the weights (undo the normalisation); those of the
     # reciprocal cost are relative to C = Σ w/x, which the normalisation leaves unchanged.
-    divisor = value if problem.objective == "reciprocal-cost" else 1.0 / norm.weight_scale
+    # With no free term that matters, C = 0 and every price is 0 (divide by 1, not by C).
+    divisor = (value if value > 0 else 1.0) if problem.objective == "reciprocal-cost" \
+        else 1.0 / norm.weight_scale
     use = _constraint_use(norm, q, y, pi, eta)
     prices = np.zeros(n)
     binding: list[Binding] = [None] * n
@@ -722,7 +724,7 @@ class RawSolution:
 
 
 def solve_clarabel_raw(norm: _Normalised, combine: Combine, objective: Objective,
-                       **settings: Any) -> RawSolution:
+                       start: np.ndarray | None = None, **settings: Any) -> RawSolution:
     """Solve the normalised problem with Clarabel (DPP re-solve of :func:`compiled_problem`).
 
     Accepts only status ``optimal``. When Clarabel stops at ``optimal_inaccurate`` or
@@ -731,7 +733,8 @@ def solve_clarabel_raw(norm: _Normalised, combine: Combine, objective: Objective
     makes every z ≈ 1: d = that inaccurate answer when there is one, else an equal share
     of the budget clipped to the bounds. If no attempt is ``optimal``:
     :class:`SolverError`, or :class:`InfeasibleAllocationError` when Clarabel says so.
-    The norm-form dual δ_k becomes π_k = δ_k/(2·√c_k) (RSS).
+    The norm-form dual δ_k becomes π_k = δ_k/(2·√c_k) (RSS). ``start``: a previous answer
+    to scale by from the first attempt (a re-solve near it).
     """
     import cvxpy as cp
 
@@ -739,6 +742,8 @@ def solve_clarabel_raw(norm: _Normalised, combine: Combine, objective: Objective
     share = (max(float(np.min(norm.capacity)), 1e-300) / n) ** (1.0 / budget_exponent(combine))
     central = np.clip(np.full(n, share), np.maximum(norm.lo, 1e-300), np.minimum(norm.hi, NO_CEILING))
     scale, tried_central, status = np.ones(n), False, ""
+    if start is not None:
+        scale = np.clip(start, np.maximum(norm.lo, 1e-300), np.minimum(norm.hi, NO_CEILING))
     for _ in range(3):
         raw, status = _solve_scaled(norm, combine, objective, scale, settings)
         if status == cp.OPTIMAL and raw is not None:
@@ -982,23 +987,56 @@ def allocate_clarabel(problem: AllocationProblem, *, polish_result: bool = True,
         return _nothing_free(problem, norm, "clarabel")
     raw = solve_clarabel_raw(norm, problem.combine, problem.objective, **settings)
     refined = polish(norm, problem.combine, problem.objective, raw) if polish_result else None
+    if refined is None and polish_result:  # once more in z = y/y_raw, where every z ≈ 1
+        raw = solve_clarabel_raw(norm, problem.combine, problem.objective, start=raw.y, **settings)
+        refined = polish(norm, problem.combine, problem.objective, raw)
     if refined is not None:
         y, pi, eta, at_floor, at_ceiling = refined
     else:
         y, pi, eta = raw.y, raw.pi, raw.eta
-        guess = _active_sets(norm, problem.q, problem.objective, raw)
-        at_floor, at_ceiling = guess.at_floor, guess.at_ceiling
         if polish_result:
-            notes.append("the Clarabel answer could not be polished (degenerate active set); "
-                         "it is accurate to about 1e-4 relative")
+            y = use_the_budget(norm, problem.q, y)
+            notes.append("the Clarabel answer could not be polished (degenerate active set): "
+                         "its free tolerances were scaled up together until a budget binds; "
+                         "they may differ from the optimum by about 1e-3 relative")
+        guess = _active_sets(norm, problem.q, problem.objective, replace(raw, y=y))
+        at_floor, at_ceiling = guess.at_floor, guess.at_ceiling
     return _assemble(problem, norm, y, pi, eta, at_floor, at_ceiling, method="clarabel",
                      status="optimal", polished=refined is not None, notes=notes)
 
 
+def use_the_budget(norm: _Normalised, q: int, y: np.ndarray) -> np.ndarray:
+    """y with its free shares below their ceilings scaled by one common factor t ≥ 1 until
+    the first budget (or a ceiling) binds: both objectives improve with every y_i, so a
+    feasible answer that leaves budget unused is improved without leaving the feasible set.
+
+    t is the largest factor with h_k(y(t)) ≤ c_k for every k, y_i(t) = min(t·y_i, u'_i),
+    found by bisection on [1, max u'/y] (60 halvings: to rounding). Rows are not
+    considered: with extra rows the answer is returned as it is.
+    """
+    if norm.a.size:
+        return y
+    hi = np.minimum(norm.hi, NO_CEILING)
+
+    def fits(t: float) -> bool:
+        z = np.minimum(t * y, hi)
+        return bool(np.all(np.sum((norm.r * z) ** q, axis=1) <= norm.capacity * (1 + 1e-12)))
+
+    low, high = 1.0, float(np.max(hi / np.maximum(y, 1e-300)))
+    if not fits(low) or high <= low:
+        return y
+    for _ in range(60):
+        mid = math.sqrt(low * high) if high / low > 4 else 0.5 * (low + high)
+        low, high = (mid, high) if fits(mid) else (low, mid)
+    return np.minimum(low * y, hi)
+
+
 def choose_method(problem: AllocationProblem) -> Literal["exact", "clarabel"]:
-    """``exact`` for one scenario, no extra rows and the balanced objective; else ``clarabel``."""
+    """``exact`` for one scenario and no extra rows (either objective: the KKT conditions are
+    separable for both); else ``clarabel``. Where both apply the exact answer is the one to
+    give: Clarabel's is accurate to ≈ 1e-4 when its active set cannot be polished."""
     simple = problem.n_scenarios == 1 and not problem.constraints
-    return "exact" if simple and problem.objective == "balanced" else "clarabel"
+    return "exact" if simple else "clarabel"
 
 
 def allocate(problem: AllocationProblem, method: Method = "auto") -> Allocation:
