@@ -162,7 +162,7 @@ def simulate(spec: SpecLike, runs: int = 1000, seed: int = 0, *, rate_hz: float 
 
     doc = simulation_document(simulate_spec(_spec(spec, set), runs, seed, rate_hz,
                                             per_term=per_term))
-    doc.pop("elapsed_s", None)
+    doc.pop("run", None)  # the wall time: the same inputs give the same result
     return Result("simulate", doc, _frame(doc["terms"], "id", _attrs(doc, "terms", "histogram")))
 
 

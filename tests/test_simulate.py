@@ -342,7 +342,7 @@ def test_simulate_same_seed_same_json(spec_file, capsys):
         main(["simulate", str(spec_file()), "--runs", "30", "--seed", "7", "--rate", "10",
               "--format", "json"])
         doc = json.loads(capsys.readouterr().out)
-        doc.pop("elapsed_s")
+        doc.pop("run")
         outputs.append(doc)
     assert outputs[0] == outputs[1]
 

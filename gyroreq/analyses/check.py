@@ -243,16 +243,17 @@ def _invalid(path: str, err: InputError, reason: str) -> list[CheckOutcome]:
     return [outcome, *(CheckOutcome(path, cid, "skip", reason=reason) for cid in CHECKS)]
 
 
-def _check_datasheet(path: str, start: float) -> list[CheckOutcome]:
-    """A datasheet file (top-level ``gyroreq_datasheet``): ``valid`` only, by its own loader."""
+def _check_datasheet(path: str, name: str, start: float) -> list[CheckOutcome]:
+    """A datasheet file (top-level ``gyroreq_datasheet``): ``valid`` only, by its own loader
+    (``name``: how the outcomes name the file)."""
     from gyroreq.inputs.datasheet import load_datasheet
 
     try:
         load_datasheet(path)
     except InputError as err:
-        return _invalid(path, err, "the datasheet is not valid")
-    return [CheckOutcome(path, "valid", "pass", seconds=time.perf_counter() - start),
-            *(CheckOutcome(path, cid, "skip", reason=NOT_A_SPEC) for cid in CHECKS)]
+        return _invalid(name, err, "the datasheet is not valid")
+    return [CheckOutcome(name, "valid", "pass", seconds=time.perf_counter() - start),
+            *(CheckOutcome(name, cid, "skip", reason=NOT_A_SPEC) for cid in CHECKS)]
 
 
 def check_spec(path: str, *, report_file: str | None = None,
@@ -265,40 +266,41 @@ def check_spec(path: str, *, report_file: str | None = None,
     neither key is not valid.
     """
     from gyroreq.inputs.spec import spec_from_source
-    from gyroreq.inputs.yamlio import load_source
+    from gyroreq.inputs.yamlio import display_name, load_source
 
+    name = display_name(path)
     start = time.perf_counter()
     try:
         raw, lines, file = load_source(path, file=None, what="spec")
         if "gyroreq" not in raw:
             if "gyroreq_datasheet" in raw:
-                return _check_datasheet(path, start)
+                return _check_datasheet(path, name, start)
             raise InputError("missing required key 'gyroreq' (e.g. gyroreq: 1): neither a spec "
                              "nor a datasheet (top-level 'gyroreq_datasheet: 1')",
                              file=file, field="gyroreq", line=lines.get(""))
         spec = spec_from_source(raw, lines, file, overrides)
     except InputError as err:
-        return _invalid(path, err, "the spec is not valid")
-    outcomes = [CheckOutcome(path, "valid", "pass", seconds=time.perf_counter() - start)]
+        return _invalid(name, err, "the spec is not valid")
+    outcomes = [CheckOutcome(name, "valid", "pass", seconds=time.perf_counter() - start)]
     settings = settings_of(spec.raw)
     for check_id, function in CHECKS.items():
         start = time.perf_counter()
         if check_id in settings.skip:
-            outcomes.append(CheckOutcome(path, check_id, "skip",
+            outcomes.append(CheckOutcome(name, check_id, "skip",
                                          reason=f"switched off in the spec: {settings.skip[check_id]}"))
             continue
         try:
             result = function(spec, settings, report_file)
         except InputError as err:
-            outcomes.append(CheckOutcome(path, check_id, "error",
-                                         [_error_finding(path, check_id, err)],
+            outcomes.append(CheckOutcome(name, check_id, "error",
+                                         [_error_finding(name, check_id, err)],
                                          seconds=time.perf_counter() - start))
             continue
         elapsed = time.perf_counter() - start
         if isinstance(result, str):
-            outcomes.append(CheckOutcome(path, check_id, "skip", reason=result, seconds=elapsed))
+            outcomes.append(CheckOutcome(name, check_id, "skip", reason=result, seconds=elapsed))
         else:
-            outcomes.append(CheckOutcome(path, check_id, "fail" if result else "pass", result,
+            outcomes.append(CheckOutcome(name, check_id, "fail" if result else "pass", result,
                                          seconds=elapsed))
     return outcomes
 

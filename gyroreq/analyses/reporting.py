@@ -129,15 +129,10 @@ def _latitude_range_document(spec: Spec, ranged: RangeAllocation) -> dict[str, A
 def provenance(spec: Spec) -> dict[str, Any]:
     """``provenance`` {tool, spec_sha256 (of the spec file's bytes; null for a mapping),
     overrides (the --set what-ifs applied), reference}."""
-    import hashlib
-    from pathlib import Path
-
     from gyroreq import CITATION, __version__
+    from gyroreq.inputs.yamlio import source_digest
 
-    digest = None
-    if spec.file and Path(spec.file).is_file():
-        digest = hashlib.sha256(Path(spec.file).read_bytes()).hexdigest()
-    return {"tool": f"gyroreq {__version__}", "spec_sha256": digest,
+    return {"tool": f"gyroreq {__version__}", "spec_sha256": source_digest(spec.file),
             "overrides": list(spec.overrides), "reference": CITATION}
 
 

@@ -1,7 +1,10 @@
 """The ``gyroreq`` command line: argument parsing, exit codes, files.
 
 Exit codes: 0 ok, 1 a check failed / requirement not met, 2 invalid input (one line
-on stderr naming the file and the field), 3 infeasible requirement.
+on stderr naming the file and the field), 3 infeasible requirement, 130 interrupted
+(Ctrl-C: one line, no output file written, no temporary file left).
+
+A SPEC argument of ``-`` reads the spec from standard input (``<stdin>`` in messages).
 """
 
 from __future__ import annotations
@@ -13,17 +16,31 @@ from importlib import import_module
 from typing import NoReturn
 
 from gyroreq import __version__
-from gyroreq.cli.common import refuse_overwriting_inputs
+from gyroreq.cli.common import refuse_overwriting_inputs, refuse_reading_stdin_twice
+from gyroreq.cli.examples import epilog
 from gyroreq.errors import GyroreqError
 
 COMMANDS = ("report", "check", "compare", "schema", "simulate", "sweep", "example", "interchange",
-            "allan", "diff")
+            "allan", "diff", "completion")
 """Subcommand modules under :mod:`gyroreq.cli`; each has ``add_parser`` and ``run``."""
+
+
+INTERRUPTED = 130
+"""Exit code after Ctrl-C (128 + SIGINT, the shell's convention)."""
 
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:  # usage errors are input errors: exit 2, one line
         self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+class _Formatter(argparse.HelpFormatter):
+    """Wraps descriptions as usual but prints the EXAMPLES epilog line by line, as written."""
+
+    def _fill_text(self, text: str, width: int, indent: str) -> str:
+        if text.startswith("examples:"):
+            return text
+        return super()._fill_text(text, width, indent)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -35,20 +52,31 @@ def build_parser() -> argparse.ArgumentParser:
     sub.required = True
     for name in COMMANDS:
         import_module(f"gyroreq.cli.{name}").add_parser(sub)
+    for name, command in sub.choices.items():
+        command.formatter_class = _Formatter
+        command.epilog = epilog(name)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; returns the exit code."""
-    args = build_parser().parse_args(argv)
     try:
+        args = build_parser().parse_args(argv)
         refuse_overwriting_inputs(args)
+        refuse_reading_stdin_twice(args)
         return int(args.run(args))
     except GyroreqError as err:
         print(f"gyroreq: {err}", file=sys.stderr)
         return err.exit_code
     except BrokenPipeError:
         return 0
+    except KeyboardInterrupt:
+        print("gyroreq: interrupted", file=sys.stderr)
+        return INTERRUPTED
+    except MemoryError:
+        print("gyroreq: out of memory: reduce the run's size (--runs, --rate, --workers, "
+              "scenarios or sweep points) and run again", file=sys.stderr)
+        return 2
 
 
 def entry_point() -> None:

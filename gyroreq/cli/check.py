@@ -12,7 +12,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("check", help="check specs for validity, requirement, balance, stale reports",
                        description="Checks: valid, requirement, balance, candidates, report. "
                                    "Exit 0 all pass, 1 a check failed, 2 invalid input.")
-    p.add_argument("specs", metavar="SPEC", nargs="+", help="spec files or globs")
+    p.add_argument("specs", metavar="SPEC", nargs="+",
+                   help="spec files or globs (- reads one spec from standard input)")
     p.add_argument("--report", metavar="FILE", action="append", default=[],
                    help="a stored report that must equal a fresh render (pairs with the SPECs in order)")
     p.add_argument("--format", choices=CHECK_FORMATS, default=None,
@@ -20,8 +21,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         ".xml junit; else text)")
     p.add_argument("-o", "--output", metavar="FILE", default=None,
                    help="write to FILE atomically instead of stdout")
-    from gyroreq.cli.common import add_set_argument
+    p.add_argument("--junit", metavar="FILE", default=None,
+                   help="also write the JUnit XML to FILE (beside --format/-o: CI runs check once)")
+    from gyroreq.cli.common import add_reproducible_argument, add_set_argument
 
+    add_reproducible_argument(p)
     add_set_argument(p)
     p.set_defaults(run=run)
 
@@ -44,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
     from gyroreq.cli.common import output_suffix_format
     from gyroreq.errors import InputError
     from gyroreq.report.check_output import CHECK_FORMATS, render_check
-    from gyroreq.report.output import emit
+    from gyroreq.report.output import emit, write_atomic
 
     fmt = args.format or output_suffix_format(args.output, CHECK_FORMATS, CHECK_SUFFIXES) or "text"
     specs = expand(args.specs)
@@ -54,5 +58,8 @@ def run(args: argparse.Namespace) -> int:
     outcomes = [o for spec, report in zip(specs, reports, strict=True)
                 for o in check_spec(spec, report_file=report, overrides=args.overrides)]
     code = exit_code(outcomes)
-    emit(render_check(outcomes, fmt, code), args.output)
+    if args.junit:
+        write_atomic(args.junit, render_check(outcomes, "junit", code, reproducible=args.reproducible),
+                     option="--junit")
+    emit(render_check(outcomes, fmt, code, reproducible=args.reproducible), args.output)
     return code

@@ -29,18 +29,54 @@ INPUT_ARGUMENTS = ("spec", "specs", "datasheets", "gyro", "accel", "template", "
 """Argument names that hold input files, which ``-o`` must never overwrite."""
 
 
+OUTPUT_ARGUMENTS = ("output", "junit")
+"""Argument names that hold output files (``-o``, ``--junit``)."""
+
+
 def refuse_overwriting_inputs(args: argparse.Namespace) -> None:
-    """``-o FILE`` naming one of the command's own input files is an input error."""
-    output = getattr(args, "output", None)
-    if output in (None, "", "-"):
-        return
-    target = Path(output).resolve()
+    """An output file (``-o``, ``--junit``) naming one of the command's own input files, or two
+    outputs naming the same file, is an input error."""
+    seen: dict[Path, str] = {}
+    for option in OUTPUT_ARGUMENTS:
+        output = getattr(args, option, None)
+        if output in (None, "", "-"):
+            continue
+        field = f"--{option}"
+        target = Path(output).resolve()
+        for name, item in input_files(args):
+            if item != "-" and Path(item).resolve() == target:
+                raise InputError(f"is also the command's input ({name}); expected another file",
+                                 file=output, field=field)
+        if target in seen:
+            raise InputError(f"is also the {seen[target]} file; expected another file",
+                             file=output, field=field)
+        seen[target] = field
+
+
+def input_files(args: argparse.Namespace) -> list[tuple[str, str]]:
+    """(argument name, path) of every input file named on the command line."""
+    out = []
     for name in INPUT_ARGUMENTS:
         value = getattr(args, name, None)
-        for item in value if isinstance(value, list) else [value]:
-            if isinstance(item, str) and item and Path(item).resolve() == target:
-                raise InputError(f"is also the command's input ({name}); expected another file",
-                                 file=output, field="--output")
+        out += [(name, item) for item in (value if isinstance(value, list) else [value])
+                if isinstance(item, str) and item]
+    return out
+
+
+def refuse_reading_stdin_twice(args: argparse.Namespace) -> None:
+    """``-`` (standard input) may stand for one input only: it can be read once."""
+    named = [name for name, item in input_files(args) if item == "-"]
+    if len(named) > 1:
+        raise InputError(f"standard input ('-') given for {len(named)} inputs ({', '.join(named)}); "
+                         "expected it for one at most", file="<stdin>")
+
+
+def add_reproducible_argument(parser: argparse.ArgumentParser) -> None:
+    """``--reproducible``: leave out the wall times (the JSON ``run`` object), so that the same
+    inputs give byte-identical output."""
+    parser.add_argument("--reproducible", action="store_true",
+                        help="leave out wall times (the JSON 'run' object, JUnit 'time'): the same "
+                             "inputs give byte-identical output")
 
 
 def add_report_arguments(parser: argparse.ArgumentParser, formats: tuple[str, ...],
@@ -49,6 +85,7 @@ def add_report_arguments(parser: argparse.ArgumentParser, formats: tuple[str, ..
     add_output_arguments(parser, formats)
     add_render_arguments(parser)
     add_set_argument(parser)
+    add_reproducible_argument(parser)
     parser.set_defaults(run=run)
 
 
@@ -81,6 +118,21 @@ def check_dpi(dpi: float | None) -> None:
     if dpi is not None and not (math.isfinite(dpi) and DPI_RANGE[0] <= dpi <= DPI_RANGE[1]):
         raise InputError(f"expected {DPI_RANGE[0]:g} to {DPI_RANGE[1]:g} dots per inch, got "
                          f"{dpi:g}", field="--dpi")
+
+
+def add_scheduler_arguments(parser: argparse.ArgumentParser, work: str) -> None:
+    """``--scheduler ADDRESS`` or ``--dask`` (not both): hand the command's ``work`` to Dask.
+
+    Read by :func:`gyroreq.analyses.executor.executor_for` (``args.scheduler``, ``args.dask``);
+    the extra ``dask`` is imported only when one of them is given.
+    """
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                       help=f"run the {work} on the Dask cluster whose scheduler is at ADDRESS, "
+                            "e.g. tcp://scheduler:8786 (extra: pip install 'gyroreq[dask]'); "
+                            "the result equals the local run's")
+    group.add_argument("--dask", action="store_true",
+                       help=f"run the {work} on a Dask LocalCluster started on this machine")
 
 
 def add_set_argument(parser: argparse.ArgumentParser) -> None:
@@ -153,9 +205,12 @@ def output_format(args: argparse.Namespace, formats: tuple[str, ...]) -> str:
 
 
 def write_report(document: dict[str, Any], fmt: str, args: argparse.Namespace) -> None:
-    """Render ``document`` with the report layer and write it (atomically to -o FILE)."""
+    """Render ``document`` with the report layer and write it (atomically to -o FILE);
+    ``--reproducible`` leaves out its ``run`` object (wall times)."""
     from gyroreq.report.output import emit
 
+    if getattr(args, "reproducible", False):
+        document = {key: value for key, value in document.items() if key != "run"}
     template = getattr(args, "template", None)
     if fmt == "xlsx":
         from gyroreq.report.xlsx import write_xlsx

@@ -62,7 +62,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                     "snippet of gyroparams/accelparams objects for imuSensor.")
     exp.add_argument("format", metavar="FORMAT", choices=EXPORT_FORMATS,
                      help="kalibr (imu.yaml) or matlab (imuSensor snippet)")
-    exp.add_argument("spec", metavar="SPEC", help="YAML spec file")
+    exp.add_argument("spec", metavar="SPEC", help="YAML spec file (- for standard input)")
     exp.add_argument("--tolerances", action="store_true",
                      help="export the balanced tolerances instead of the spec's sensor values")
     exp.add_argument("--rate", metavar="HZ", default=None,

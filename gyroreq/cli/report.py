@@ -23,7 +23,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                                    "requirement, the balanced tolerance of every term, its "
                                    "ratio to the spec value and the single-term tolerance "
                                    "(exit 3 if the requirement is infeasible).")
-    p.add_argument("spec", metavar="SPEC", help="YAML spec file")
+    p.add_argument("spec", metavar="SPEC", help="YAML spec file (- for standard input)")
     p.add_argument("--solve-for", choices=SOLVE_FOR, default=None,
                    help="alignment.time: also find the shortest alignment time at which the "
                         "spec's sensors meet the requirement (readiness time); "

@@ -11,9 +11,11 @@ Every failure is an :class:`~gyroreq.errors.InputError` naming the file and the 
 from __future__ import annotations
 
 import copy
+import hashlib
 import math
 import os
 import re
+import sys
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, ClassVar
@@ -54,6 +56,44 @@ no spec field needs more than a handful."""
 
 _INT_TAG = "tag:yaml.org,2002:int"
 
+STDIN = "-"
+"""The path that means standard input (the command-line convention)."""
+
+STDIN_NAME = "<stdin>"
+"""How messages and documents name standard input."""
+
+_stdin_text: str | None = None
+
+
+def read_stdin() -> str:
+    """Standard input as UTF-8 text, read once per process (later calls return the same text).
+
+    Non-UTF-8 input is an :class:`InputError` naming ``<stdin>``.
+    """
+    global _stdin_text
+    if _stdin_text is None:
+        data = sys.stdin.buffer.read() if hasattr(sys.stdin, "buffer") else sys.stdin.read().encode()
+        try:
+            _stdin_text = data.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise InputError(f"not UTF-8 text (byte {exc.start})", file=STDIN_NAME) from None
+    return _stdin_text
+
+
+def display_name(path: str) -> str:
+    """How messages and documents name the input at ``path`` (``<stdin>`` for ``-``)."""
+    return STDIN_NAME if path == STDIN else path
+
+
+def source_digest(file: str | None) -> str | None:
+    """SHA-256 (hex) of the bytes a spec was read from: the file, or standard input for
+    ``<stdin>``; ``None`` for a mapping (no file) or a file that is no longer there."""
+    if file == STDIN_NAME and _stdin_text is not None:
+        return hashlib.sha256(_stdin_text.encode("utf-8")).hexdigest()
+    if file and Path(file).is_file():
+        return hashlib.sha256(Path(file).read_bytes()).hexdigest()
+    return None
+
 
 def load_yaml(source: str | os.PathLike[str], *, file: str | None = None,
               ) -> tuple[object, dict[str, int]]:
@@ -76,11 +116,15 @@ def load_source(source: object, *, file: str | None, what: str,
                 ) -> tuple[dict[str, Any], dict[str, int], str | None]:
     """``(raw mapping, lines, file)`` from a YAML path or an already parsed mapping.
 
-    A mapping is deep-copied and has no line numbers; anything else is an
+    ``"-"`` reads standard input (named ``<stdin>`` in messages). A mapping is
+    deep-copied and has no line numbers; anything else is an
     :class:`InputError` saying a ``what`` (e.g. "spec") file path or mapping was expected.
     """
     if isinstance(source, Mapping):
         return copy.deepcopy(dict(source)), {}, file
+    if source == STDIN:
+        data, lines = load_yaml(read_stdin(), file=STDIN_NAME)
+        return data, lines, STDIN_NAME  # type: ignore[return-value]  # load_yaml guarantees a mapping
     if isinstance(source, (str, os.PathLike)):
         file = file or os.fspath(source)
         data, lines = load_yaml(Path(source), file=file)

@@ -7,6 +7,8 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING
 from xml.etree import ElementTree as ET
 
+from gyroreq import __version__
+
 if TYPE_CHECKING:
     from gyroreq.analyses.check import CheckOutcome, Finding
 
@@ -33,28 +35,47 @@ def summary(outcomes: Sequence[CheckOutcome]) -> str:
             f"{count['fail']} failed, {count['error']} invalid, {count['skip']} skipped")
 
 
-def render_json(outcomes: Sequence[CheckOutcome], exit_code: int) -> str:
-    """{"specs": [{"file", "checks": [{"id", "status", "reason", "findings": [...]}]}], "exit_code"}."""
+def render_json(outcomes: Sequence[CheckOutcome], exit_code: int, *,
+                reproducible: bool = False) -> str:
+    """{"kind": "check", "specs": [{"file", "checks": [{"id", "status", "reason",
+    "findings": [...]}]}], "exit_code", "run": {"elapsed_s", "seconds": [...]}}.
+
+    ``run`` holds the wall times (per check, in the order of ``specs``); ``reproducible``
+    leaves it out, so that the same inputs give byte-identical output.
+    """
     by_file: dict[str, list[CheckOutcome]] = {}
     for o in outcomes:
         by_file.setdefault(o.file, []).append(o)
-    doc = {"specs": [{"file": file, "checks": [
-        {"id": o.check, "status": o.status, "reason": o.reason, "seconds": o.seconds,
-         "findings": [{"file": f.file, "line": f.line, "message": f.message, "term": f.term}
-                      for f in o.findings]} for o in group]} for file, group in by_file.items()],
+    doc: dict[str, object] = {"kind": "check", "gyroreq_version": __version__, "specs": [
+        {"file": file, "checks": [
+            {"id": o.check, "status": o.status, "reason": o.reason,
+             "findings": [{"file": f.file, "line": f.line, "message": f.message, "term": f.term}
+                          for f in o.findings]} for o in group]} for file, group in by_file.items()],
         "exit_code": exit_code}
-    return json.dumps(doc, indent=2, ensure_ascii=False) + "\n"
+    if not reproducible:
+        doc["run"] = {"elapsed_s": sum(o.seconds for o in outcomes),
+                      "seconds": [{"file": o.file, "id": o.check, "seconds": o.seconds}
+                                  for o in outcomes]}
+    return json.dumps(doc, indent=2, ensure_ascii=False, allow_nan=False) + "\n"
 
 
-def render_junit(outcomes: Sequence[CheckOutcome]) -> str:
-    """JUnit XML: one <testcase> per spec and check (classname = spec file, name = check id)."""
-    suite = ET.Element("testsuite", name="gyroreq check", tests=str(len(outcomes)),
-                       failures=str(sum(o.status == "fail" for o in outcomes)),
-                       errors=str(sum(o.status == "error" for o in outcomes)),
-                       skipped=str(sum(o.status == "skip" for o in outcomes)),
-                       time=f"{sum(o.seconds for o in outcomes):.3f}")
+def render_junit(outcomes: Sequence[CheckOutcome], *, reproducible: bool = False) -> str:
+    """JUnit XML: one <testcase> per spec and check (classname = spec file, name = check id).
+
+    ``time`` attributes (seconds) are left out when ``reproducible`` (they are optional).
+    """
+    def timed(seconds: float) -> dict[str, str]:
+        return {} if reproducible else {"time": f"{seconds:.3f}"}
+
+    suite = ET.Element("testsuite", {
+        "name": "gyroreq check", "tests": str(len(outcomes)),
+        "failures": str(sum(o.status == "fail" for o in outcomes)),
+        "errors": str(sum(o.status == "error" for o in outcomes)),
+        "skipped": str(sum(o.status == "skip" for o in outcomes)),
+        **timed(sum(o.seconds for o in outcomes))})
     for o in outcomes:
-        case = ET.SubElement(suite, "testcase", classname=o.file, name=o.check, time=f"{o.seconds:.3f}")
+        case = ET.SubElement(suite, "testcase", {"classname": o.file, "name": o.check,
+                                                 **timed(o.seconds)})
         text = "\n".join(f"{_where(f)}: {f.message}" for f in o.findings)
         if o.status == "fail":
             ET.SubElement(case, "failure", message=o.findings[0].message, type=o.check).text = text
@@ -90,12 +111,16 @@ def render_github(outcomes: Sequence[CheckOutcome]) -> str:
     return "\n".join(lines) + "\n"
 
 
-RENDERERS = {"text": render_text, "junit": render_junit, "github": render_github}
-"""The renderers that need nothing but the outcomes (JSON also carries the exit code)."""
+RENDERERS = {"text": render_text, "github": render_github}
+"""The renderers without timings (JSON and JUnit carry them unless ``reproducible``)."""
 
 
-def render_check(outcomes: Sequence[CheckOutcome], fmt: str, exit_code: int) -> str:
-    """The findings in ``fmt``; ``exit_code`` (the command's, by the check's rule) goes in the JSON."""
+def render_check(outcomes: Sequence[CheckOutcome], fmt: str, exit_code: int, *,
+                 reproducible: bool = False) -> str:
+    """The findings in ``fmt``; ``exit_code`` (the command's, by the check's rule) goes in the
+    JSON; ``reproducible`` drops the wall times (JSON ``run``, JUnit ``time``)."""
     if fmt == "json":
-        return render_json(outcomes, exit_code)
+        return render_json(outcomes, exit_code, reproducible=reproducible)
+    if fmt == "junit":
+        return render_junit(outcomes, reproducible=reproducible)
     return RENDERERS[fmt](outcomes)

@@ -59,9 +59,10 @@ def compare_document(result: CompareResult) -> dict[str, Any]:
             "method": result.tolerances.method,
             "note": result.tolerances.note,
             "terms": [] if tol is None else [
-                {"id": t.id, "name": t.name, "symbol": t.symbol, "tolerance_si": float(tol[i]),
-                 "si_unit": t.si_unit, "tolerance": _in(t.id, float(tol[i]), _unit(t.id)),
-                 "unit": _unit(t.id)}
+                {"id": t.id, "name": t.name, "symbol": t.symbol,
+                 "tolerance_si": _finite(float(tol[i])), "si_unit": t.si_unit,
+                 "tolerance": _in(t.id, float(tol[i]), _unit(t.id)), "unit": _unit(t.id),
+                 "unbounded": math.isinf(float(tol[i]))}
                 for i, t in enumerate(TERMS)],
         },
         "summary": {
@@ -171,8 +172,9 @@ def _term(t: TermAssessment, c: CandidateResult, sigma: float) -> dict[str, Any]
         "azimuth_error_arcmin": None if c.impossible else azimuth_arcmin(t.azimuth_errors[c.binding]),
         "share": t.share,
         "tolerance": _in(t.id, t.tolerance_si, unit),
-        "tolerance_si": t.tolerance_si,
-        "ratio": t.ratio,
+        "tolerance_si": _finite(t.tolerance_si),
+        "unbounded": t.tolerance_si is not None and math.isinf(t.tolerance_si),
+        "ratio": _finite(t.ratio),
         "exceeds": bool(t.ratio is not None and t.ratio > 1),
     }
     return out
@@ -266,8 +268,14 @@ def _unit(term_id: str) -> str:
     return TOLERANCE_UNITS.get(term_id, TERM_BY_ID[term_id].display_unit)
 
 
+def _finite(value: float | None) -> float | None:
+    """``value`` when it is a finite number, else None (JSON has no NaN or ∞: an unused term's
+    NaN means "not assessed", an ∞ tolerance "cancels", which ``unbounded`` says)."""
+    return value if value is not None and math.isfinite(value) else None
+
+
 def _in(term_id: str, value_si: float | None, unit: str) -> float | None:
-    return None if value_si is None else in_unit(value_si, term_id, unit)
+    return None if value_si is None or not math.isfinite(value_si) else in_unit(value_si, term_id, unit)
 
 
 def procedure_comparison_document(comparison: ProcedureComparison) -> dict[str, Any]:

@@ -175,6 +175,7 @@ def budget_document(result: BudgetResult) -> dict[str, Any]:
             or azimuth_arcmin(result.total) is None else (req.azimuth - result.total) / ARCMIN,
         }
     return {
+        "kind": "report",
         "gyroreq_version": __version__,
         "name": result.name,
         "notes": result.notes,

@@ -296,7 +296,8 @@ def render(document: dict[str, Any], fmt: str, *, lang: str = "en", standalone: 
         env = _environment(fmt, str(path.resolve().parent), sandboxed=True)
         return env.get_template(path.name).render(**_context(document, fmt, lang, standalone))
     if fmt == "json":
-        return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
+        # allow_nan=False: NaN and ∞ are not JSON; a document must say null (and why)
+        return json.dumps(document, indent=2, ensure_ascii=False, allow_nan=False) + "\n"
     if fmt == "csv":
         return render_csv(document)
     if fmt == "reqs":

@@ -49,11 +49,18 @@ def simulation_document(sim: SpecSimulation) -> dict[str, Any]:
     op_doc["simulated_heading_deg"] = math.degrees(sim.op.heading or 0.0)
     term_rms = sim.term_rms
     expected_sigma = sim.term_expected_sigma
+    # Where the first-order budget breaks down (docs/model.md, "Validity") its figures mean
+    # nothing: null, as the report writes them; the simulation itself still stands.
+    meaningless = budget.impossible
+
+    def analytic(value: float) -> float | None:
+        return None if meaningless else value / ARCMIN
     terms = []
     for row in budget.terms:
         term = TERM_BY_ID[row.id]
         simulated = None if term_rms is None else term_rms[term.id] / ARCMIN
-        expected = None if expected_sigma is None else _arcmin(expected_sigma[term_index(term.id)])
+        expected = None if expected_sigma is None or meaningless \
+            else _arcmin(expected_sigma[term_index(term.id)])
         interval = sim.term_interval(term.id)
         sigma_1 = row.sigma_error / level  # the analytic readings at 1σ
         bound_1 = row.bound_error / level
@@ -66,13 +73,13 @@ def simulation_document(sim: SpecSimulation) -> dict[str, Any]:
             "value": row.value,
             "unit": row.unit,
             "simulated_arcmin": simulated,
-            "analytic_arcmin": row.azimuth_error / level / ARCMIN,
+            "analytic_arcmin": analytic(row.azimuth_error / level),
             "expected_sigma_arcmin": expected,
             "simulated_ci95_arcmin": _pair(interval, 1.0),
-            "analytic_sigma_arcmin": sigma_1 / ARCMIN,
-            "analytic_bound_arcmin": bound_1 / ARCMIN,
-            "ratio_to_sigma": _interval_ratio(interval, sigma_1),
-            "ratio_to_bound": _interval_ratio(interval, bound_1),
+            "analytic_sigma_arcmin": analytic(sigma_1),
+            "analytic_bound_arcmin": analytic(bound_1),
+            "ratio_to_sigma": None if meaningless else _interval_ratio(interval, sigma_1),
+            "ratio_to_bound": None if meaningless else _interval_ratio(interval, bound_1),
         })
     requirement = None
     if (req := budget.requirement) is not None and (at_level := sim.at_requirement_level) is not None:
@@ -99,7 +106,7 @@ def simulation_document(sim: SpecSimulation) -> dict[str, Any]:
         "samples_per_run": sim.samples,
         "averaging_time_s": sim.duration,
         "dwell_s": sim.dwell,
-        "elapsed_s": sim.elapsed,
+        "run": {"elapsed_s": sim.elapsed},
         "statistical_level": "1σ",
         "operating_point": op_doc,
         "simulated": {
@@ -112,14 +119,17 @@ def simulation_document(sim: SpecSimulation) -> dict[str, Any]:
             "quantile": None if quantile is None else {
                 "probability": sim.quantile_probability, "arcmin": quantile.estimate / ARCMIN,
                 "ci95_arcmin": _pair(quantile, 1.0)},
-            "ratio_to_sigma": _interval_ratio(sim.sigma_interval, budget.sigma_rss / level),
-            "ratio_to_bound": _interval_ratio(sim.sigma_interval, budget.bound_sum / level),
+            "ratio_to_sigma": None if meaningless
+            else _interval_ratio(sim.sigma_interval, budget.sigma_rss / level),
+            "ratio_to_bound": None if meaningless
+            else _interval_ratio(sim.sigma_interval, budget.bound_sum / level),
         },
         "analytic": {
-            "rss_arcmin": budget.rss / level / ARCMIN,
-            "sum_arcmin": budget.sum / level / ARCMIN,
+            "rss_arcmin": analytic(budget.rss / level),
+            "sum_arcmin": analytic(budget.sum / level),
             "model": budget.options.form,
-            "expected_sigma_arcmin": sim.expected_total / ARCMIN,
+            "expected_sigma_arcmin": analytic(sim.expected_total),
+            "impossible": meaningless,
         },
         "per_term": sim.term_errors is not None,
         "terms": terms,

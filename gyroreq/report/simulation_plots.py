@@ -29,6 +29,8 @@ def histogram_axes(ax: Any, doc: dict[str, Any]) -> None:
     marks = ((doc["analytic"]["rss_arcmin"], "--", "#d62728", f"{doc['analytic']['model']} RSS"),
              (doc["analytic"]["expected_sigma_arcmin"], ":", "#2ca02c", "strict expectation"))
     for sigma, style, color, label in marks:
+        if sigma is None:  # the first-order budget breaks down: no analytic mark means anything
+            continue
         for k in (1, 3):
             for sign in (-1, 1):
                 ax.axvline(sign * k * sigma, linestyle=style, color=color, linewidth=1.0 if k == 1 else 0.7,
