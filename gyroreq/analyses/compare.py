@@ -27,6 +27,7 @@ import numpy as np
 
 from gyroreq.analyses.budget import reading_options, validity_reason
 from gyroreq.analyses.confidence import probability_within
+from gyroreq.analyses.executor import Executor, LocalExecutor
 from gyroreq.errors import InfeasibleError, InputError
 from gyroreq.inputs.allocation_spec import AllocationSpec, Scenario, parse_allocation
 from gyroreq.inputs.catalogue import catalogue_paths, is_catalogue
@@ -447,13 +448,15 @@ class CompareResult:
 # --------------------------------------------------------------------------- use case
 
 def compare(spec: Spec, candidates: Sequence[Candidate], *,
-            require_tolerances: bool = True) -> CompareResult:
+            require_tolerances: bool = True, executor: Executor | None = None) -> CompareResult:
     """Evaluate every candidate against ``spec``'s requirement, at each scenario.
 
     The balanced tolerances are those of ``gyroreq report``: an infeasible allocation
     raises its :class:`~gyroreq.errors.InfeasibleError` (exit 3), unless
     ``require_tolerances`` is False (the verdicts need no tolerances; then no
-    candidate has ``exceeding`` terms and ``tolerances.note`` says why).
+    candidate has ``exceeding`` terms and ``tolerances.note`` says why). ``executor``
+    assesses the candidates, independent units of work (:func:`assess_candidate`; default:
+    in order, here).
     """
     requirement = spec.requirement
     if requirement is None:
@@ -467,12 +470,31 @@ def compare(spec: Spec, candidates: Sequence[Candidate], *,
     sens = list(scenario_sensitivities(spec, section))
     laws = [time_law(scn.op, spec.options, s) for scn, s in zip(scenario_list, sens, strict=True)]
     tolerances = balanced_tolerances(spec, section, required=require_tolerances)
-    results = [_assess(c, sens, tolerances, scenario_list, laws, spec) for c in candidates]
+    tasks = [CandidateTask(c, sens, tolerances, scenario_list, laws, spec) for c in candidates]
+    results = list((executor or LocalExecutor()).map(assess_candidate, tasks))
     results = [_with_fill_in(r, candidates, sens, spec) for r in results]
     results.sort(key=lambda r: (r.impossible, -r.margin, r.name))  # impossible ones last
     return CompareResult(spec=spec, scenarios=scenario_list, sensitivities=sens,
                          tolerances=tolerances, candidates=results, op=spec.op,
                          options=spec.options, gravity_source=spec.gravity_source)
+
+
+@dataclass(frozen=True)
+class CandidateTask:
+    """One unit of a comparison's work: a candidate with what every candidate is assessed by."""
+
+    candidate: Candidate
+    sensitivities: list[np.ndarray]
+    tolerances: Tolerances
+    scenarios: list[Scenario]
+    laws: list[TimeLaw | None]
+    spec: Spec
+
+
+def assess_candidate(task: CandidateTask) -> CandidateResult:
+    """The assessment of one candidate (before the grade's fill-in, which needs them all)."""
+    return _assess(task.candidate, task.sensitivities, task.tolerances, task.scenarios,
+                   task.laws, task.spec)
 
 
 def _with_fill_in(result: CandidateResult, candidates: Sequence[Candidate], sens: list[np.ndarray],

@@ -14,6 +14,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from gyroreq.analyses.compare import Candidate, CandidateResult, CompareResult, compare
+from gyroreq.analyses.executor import Executor
 from gyroreq.errors import InputError
 from gyroreq.inputs.spec import Spec
 from gyroreq.model.procedure import NAMED_PROCEDURES, Procedure, named_procedure
@@ -57,9 +58,11 @@ def _key(result: CandidateResult) -> tuple[float, float]:
     return (-result.margin if not result.impossible else math.inf, ready)
 
 
-def compare_procedures(spec: Spec, candidates: Sequence[Candidate],
-                       names: Sequence[str]) -> ProcedureComparison:
-    """Compare ``candidates`` under each named procedure (see the module docstring)."""
+def compare_procedures(spec: Spec, candidates: Sequence[Candidate], names: Sequence[str], *,
+                       executor: Executor | None = None) -> ProcedureComparison:
+    """Compare ``candidates`` under each named procedure (see the module docstring); each
+    procedure's candidates go to ``executor`` (:mod:`gyroreq.analyses.executor`; default:
+    this machine)."""
     variants = [spec_with_procedure(spec, named_procedure(n)) for n in names]
     procedures = [v.op.procedure for v in variants]
     results: list[CompareResult | None] = []
@@ -67,7 +70,7 @@ def compare_procedures(spec: Spec, candidates: Sequence[Candidate],
     for variant, procedure in zip(variants, procedures, strict=True):
         why = unavailable_reason(spec, procedure)
         reasons.append(why)
-        results.append(None if why else compare(variant, candidates))
+        results.append(None if why else compare(variant, candidates, executor=executor))
     assessed = [k for k, r in enumerate(results) if r is not None]
     if not assessed:
         raise InputError("none of the procedures applies to this spec: "

@@ -39,19 +39,26 @@ Wiener increment and its integral over a sample is drawn jointly), so no result
 but quantisation depends on the sample rate.
 
 Everything is vectorised over runs and samples (no Python loop over samples); runs
-are processed in chunks of bounded memory, on a thread pool (numpy releases the GIL
-in its inner loops). Every run has its own random stream spawned from
-``SeedSequence(seed)``, so a run's result depends only on the seed and its index:
-not on the chunk size, the number of workers or the number of runs.
+are processed in chunks of bounded memory (:func:`simulate_chunk`, a pure function of its
+:class:`ChunkTask`) by an executor (:mod:`gyroreq.analyses.executor`: a thread pool here,
+numpy releasing the GIL in its inner loops, or a Dask cluster). Every run has its own
+random stream, child i of ``SeedSequence(seed)`` for run i, so a run's result depends only
+on the seed and its index: not on the chunk size, the executor, the number of workers or
+the number of runs.
+
+Each term alone (``per_term``, :func:`monte_carlo_terms`) costs no second simulation: the
+terms are additive before the estimator, so every term's dwell means come from the same
+pass as all terms together: its per-run errors from the same draws, its noise from the
+noise that pass drew for it (:class:`NoiseRecord`), its samples summed in closed form
+(their sum telescopes to θ at the dwell's end: :func:`mean_from_end`), then the estimator
+on that term's means alone (:func:`alone_means`).
 """
 
 from __future__ import annotations
 
 import math
-import os
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 from typing import TYPE_CHECKING
@@ -59,6 +66,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from gyroreq.analyses import confidence
+from gyroreq.analyses.executor import Executor, LocalExecutor, default_workers
 from gyroreq.model import ModelOptions, OperatingPoint, alignment, estimator, strict
 from gyroreq.model.dwells import demodulation
 from gyroreq.model.operating_point import (
@@ -418,7 +426,9 @@ def cumulative_output(grid: TimeGrid, mean: np.ndarray, slope: np.ndarray, noise
                       readout_sigma: float, generators: Sequence[np.random.Generator] | None,
                       work: np.ndarray | None = None, *,
                       walk_density: np.ndarray | float = 0.0,
-                      walk_end: np.ndarray | None = None) -> np.ndarray:
+                      walk_end: np.ndarray | None = None,
+                      white_end: np.ndarray | None = None,
+                      walk_integral_end: np.ndarray | None = None) -> np.ndarray:
     """θ(t_n) = ∫₀ᵗ ω̃ dt + e_n for every run: shape (runs, samples + 1).
 
     ω̃(t) = mean + slope·t + R·n(t) + Q·B(t), n white (unit density), B a unit
@@ -431,7 +441,10 @@ def cumulative_output(grid: TimeGrid, mean: np.ndarray, slope: np.ndarray, noise
     ``readout_sigma`` (the noise study's LG output noise). ``work``: an optional
     (runs, samples) scratch array. ``walk_end``: an optional (runs,) array that receives
     B(t_N), the unit Wiener process at the end of the grid (left as is without a walk), so
-    that a caller can carry the walk on (:func:`dwell_output`).
+    that a caller can carry the walk on (:func:`dwell_output`). ``white_end`` and
+    ``walk_integral_end``: optional (runs,) arrays that receive R·W(t_N), the white noise's part
+    of θ(t_N), and ∫₀^{t_N} B, the unit walk's integral (left as is without that noise), so
+    that each noise term's own share of the record is known (:class:`NoiseRecord`).
     """
     t = grid.times
     runs = mean.shape[0]
@@ -449,10 +462,15 @@ def cumulative_output(grid: TimeGrid, mean: np.ndarray, slope: np.ndarray, noise
             buf *= noise_density * math.sqrt(grid.dt)
             np.cumsum(buf, axis=1, out=buf)
             out[:, 1:] += buf
+            if white_end is not None:
+                white_end[:] = buf[:, -1]
         if has_walk:
-            out[:, 1:] += walk[:, None] * _integrated_wiener(grid, generators, buf)
+            integral = _integrated_wiener(grid, generators, buf)
+            out[:, 1:] += walk[:, None] * integral
             if walk_end is not None:
                 walk_end[:] = buf[:, -1]  # _integrated_wiener leaves B(t_1) … B(t_N) in buf
+            if walk_integral_end is not None:
+                walk_integral_end[:] = integral[:, -1]
         if readout_sigma > 0:
             for row, gen in zip(out, generators, strict=True):
                 row += readout_sigma * gen.standard_normal(grid.samples + 1)
@@ -508,15 +526,19 @@ def quantized_increments(cumulative: np.ndarray, pulse: float, phase: np.ndarray
 
 def average_output(grid: TimeGrid, triad: TriadErrors, truth: np.ndarray, axis: int,
                    generators: Sequence[np.random.Generator] | None,
-                   work: np.ndarray | None = None, force: np.ndarray | None = None) -> np.ndarray:
+                   work: np.ndarray | None = None, force: np.ndarray | None = None, *,
+                   white_end: np.ndarray | None = None,
+                   walk_integral_end: np.ndarray | None = None) -> np.ndarray:
     """Mean rate (or force) of one sensor over T: Σ increments / T, shape (runs,).
 
-    ``force``: the true specific force, needed by a g-sensitive gyro.
+    ``force``: the true specific force, needed by a g-sensitive gyro. ``white_end``,
+    ``walk_integral_end``: optional outputs, the noise parts of θ(T) (:func:`cumulative_output`).
     """
     slope = triad.drift[:, axis] / grid.duration if triad.drift_law == "ramp" else np.zeros(triad.runs)
     cumulative = cumulative_output(grid, mean_output(triad, truth, axis, force), slope,
                                    triad.noise_density, triad.readout_sigma, generators, work,
-                                   walk_density=triad.bias_walk_density(grid.duration)[:, axis])
+                                   walk_density=triad.bias_walk_density(grid.duration)[:, axis],
+                                   white_end=white_end, walk_integral_end=walk_integral_end)
     inc = quantized_increments(cumulative, triad.pulse, triad.phase[:, axis], out=work)
     return inc.sum(axis=1) / grid.duration
 
@@ -550,9 +572,33 @@ def true_azimuth(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray) -> np.
     return true_sensing_azimuth(op, pitch, roll)
 
 
+def azimuth_from_means(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray, means: np.ndarray,
+                       options: ModelOptions) -> np.ndarray:
+    """Azimuth error (rad, wrapped) of the estimator on the dwell means, shape (runs, P, 2, 3).
+
+    ``means[:, p, 0]`` the gyros' and ``means[:, p, 1]`` the accelerometers' mean outputs over
+    dwell p (one position: P = 1). One position: :func:`estimate_azimuth` against
+    :func:`true_azimuth`; a multi-position procedure: the dwells demodulated
+    (:func:`demodulate`), :func:`estimate_case_azimuth` against :func:`true_case_azimuth`.
+    The estimator is :func:`gyroreq.model.estimator` of ``options``.
+    """
+    algorithm = estimator(op, options)
+    if op.procedure.indexed:
+        rate = demodulate(op.procedure, op.configuration, means[:, :, 0, :])
+        force = demodulate(op.procedure, op.configuration, means[:, :, 1, :])
+        truth_az = true_case_azimuth(op, pitch, roll)
+        estimate = estimate_case_azimuth(op, rate, force, east_half=truth_az >= 0, algorithm=algorithm)
+    else:
+        truth_az = true_azimuth(op, pitch, roll)
+        estimate = estimate_azimuth(op, means[:, 0, 0, :], means[:, 0, 1, :], east_half=truth_az >= 0,
+                                    algorithm=algorithm)
+    return alignment.wrap_angle(estimate - truth_az)
+
+
 def simulate_runs(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray, errors: RunErrors,
                   rate_hz: float, generators: Sequence[np.random.Generator] | None = None,
-                  grid: TimeGrid | None = None, options: ModelOptions | None = None) -> np.ndarray:
+                  grid: TimeGrid | None = None, options: ModelOptions | None = None, *,
+                  record: NoiseRecord | None = None) -> np.ndarray:
     """Azimuth error (rad, wrapped to (−π, π]) of each run: the whole time-domain chain.
 
     ``op.heading`` must be set (``None`` is taken as 45°); ``pitch``/``roll`` are
@@ -562,26 +608,28 @@ def simulate_runs(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray, error
     ``atan2`` three-axis, ``arcsin-arccos`` single-axis). The in-run law is the one
     carried by ``errors`` (:meth:`RunErrors.zeros`). A multi-position procedure
     (``op.procedure.indexed``) is simulated by :func:`simulate_indexed_runs` on its own
-    dwell grid (``grid`` is then not used).
+    dwell grid (``grid`` is then not used). ``record`` (:meth:`NoiseRecord.empty`, one
+    position), if given, receives the noise every channel drew (for :func:`alone_means`).
     """
     options = ModelOptions() if options is None else options
     if op.procedure.indexed:
-        return simulate_indexed_runs(op, pitch, roll, errors, rate_hz, generators, options)
+        return simulate_indexed_runs(op, pitch, roll, errors, rate_hz, generators, options,
+                                     record=record)
     grid = grid or TimeGrid.for_duration(op.alignment_time, rate_hz)
     pitch, roll = np.asarray(pitch, float), np.asarray(roll, float)
     rate_true, force_true = true_outputs(op, pitch, roll)
     runs = errors.runs
     work = np.empty((runs, grid.samples))
-    means = {}
-    for name, triad, truth in (("gyro", errors.gyro, rate_true), ("accel", errors.accel, force_true)):
-        mean = np.zeros((runs, 3))
+    means = np.zeros((runs, 1, 2, 3))
+    for s, (triad, truth) in enumerate(((errors.gyro, rate_true), (errors.accel, force_true))):
+        if record is not None:
+            record.note_densities(s, triad, grid.duration)
         for axis in sensor_axes(op.configuration):
-            mean[:, axis] = average_output(grid, triad, truth, axis, generators, work, force_true)
-        means[name] = mean
-    truth_az = true_azimuth(op, pitch, roll)
-    estimate = estimate_azimuth(op, means["gyro"], means["accel"], east_half=truth_az >= 0,
-                                algorithm=estimator(op, options))
-    return alignment.wrap_angle(estimate - truth_az)
+            white, integral = (None, None) if record is None else record.ends(0, s, axis)
+            means[:, 0, s, axis] = average_output(grid, triad, truth, axis, generators, work,
+                                                  force_true, white_end=white,
+                                                  walk_integral_end=integral)
+    return azimuth_from_means(op, pitch, roll, means, options)
 
 
 def simulated_heading(op: OperatingPoint) -> float:
@@ -651,7 +699,9 @@ def dwell_output(grid: TimeGrid, triad: TriadErrors, truth: np.ndarray, axis: in
                  total: float, walk: np.ndarray, phase: np.ndarray,
                  generators: Sequence[np.random.Generator] | None, work: np.ndarray | None = None,
                  force: np.ndarray | None = None,
-                 extra_bias: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+                 extra_bias: np.ndarray | None = None,
+                 white_end: np.ndarray | None = None,
+                 walk_integral_end: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Mean output of one sensor over a dwell [a, a + T_d], and its bias walk at the dwell's end.
 
     The processes run from turn-on (t = 0) through the dwells and turns. With local time
@@ -671,7 +721,8 @@ def dwell_output(grid: TimeGrid, triad: TriadErrors, truth: np.ndarray, axis: in
     end; ``phase`` the counter's phase at the start, in pulses).
 
     ``walk``: B(a) per run (the unit Wiener process of the bias walk); returns the mean
-    (runs,) and B(a + T_d).
+    (runs,) and B(a + T_d). ``white_end``, ``walk_integral_end``: optional outputs, the noise
+    parts of the dwell's θ(T_d) (:func:`cumulative_output`).
     """
     runs = triad.runs
     slope = triad.drift[:, axis] / total if triad.drift_law == "ramp" else np.zeros(runs)
@@ -681,7 +732,8 @@ def dwell_output(grid: TimeGrid, triad: TriadErrors, truth: np.ndarray, axis: in
         mean = mean + extra_bias
     walk_step = np.zeros(runs)
     cumulative = cumulative_output(grid, mean, slope, triad.noise_density, triad.readout_sigma,
-                                   generators, work, walk_density=density, walk_end=walk_step)
+                                   generators, work, walk_density=density, walk_end=walk_step,
+                                   white_end=white_end, walk_integral_end=walk_integral_end)
     inc = quantized_increments(cumulative, triad.pulse, phase, out=work)
     return inc.sum(axis=1) / grid.duration, walk + walk_step
 
@@ -723,7 +775,8 @@ def simulate_indexed_runs(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarra
                           errors: RunErrors, rate_hz: float,
                           generators: Sequence[np.random.Generator] | None = None,
                           options: ModelOptions | None = None,
-                          schedule: DwellSchedule | None = None) -> np.ndarray:
+                          schedule: DwellSchedule | None = None, *,
+                          record: NoiseRecord | None = None) -> np.ndarray:
     """Azimuth error (rad, wrapped) of each run of a multi-position procedure ``op.procedure``.
 
     One continuous record of T = ``op.alignment_time`` from turn-on (:class:`DwellSchedule`):
@@ -743,7 +796,9 @@ def simulate_indexed_runs(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarra
 
     Per run, ``generators`` are drawn in the order: the walks' turn increments
     ((P − 1, 2, 3) normals, only when a walk exists), then dwell by dwell, gyro then
-    accelerometer, axis by axis, as :func:`cumulative_output`.
+    accelerometer, axis by axis, as :func:`cumulative_output`. ``record``
+    (:meth:`NoiseRecord.empty`), if given, receives the noise every channel drew in every
+    dwell (for :func:`alone_means`).
     """
     options = ModelOptions() if options is None else options
     procedure = op.procedure
@@ -761,6 +816,9 @@ def simulate_indexed_runs(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarra
     walk = np.zeros((runs, 2, 3))          # B(t) of each sensor axis' unit bias walk
     means = np.zeros((runs, procedure.positions, 2, 3))
     work = np.empty((runs, grid.samples))
+    if record is not None:
+        for s, triad in enumerate(triads):
+            record.note_densities(s, triad, schedule.total)
     for p, stop in enumerate(procedure.stops()):
         rate_b, force_b = dwell_truths(rate_case, force_case,
                                        procedure.angles[p] + table.stop_angle(stop))
@@ -769,18 +827,17 @@ def simulate_indexed_runs(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarra
             for axis in sensor_axes(op.configuration):
                 phase = (triad.phase[:, axis] if p == 0 or errors.dwell_phase is None
                          else errors.dwell_phase[:, p - 1, s, axis])
+                white, integral = (None, None) if record is None else record.ends(p, s, axis)
+                if record is not None:
+                    record.walk_start[:, p, s, axis] = walk[:, s, axis]
                 means[:, p, s, axis], walk[:, s, axis] = dwell_output(
                     grid, triad, truth, axis, start=schedule.starts[p], total=schedule.total,
                     walk=walk[:, s, axis], phase=phase, generators=generators, work=work,
-                    force=force_b, extra_bias=steps[:, axis] if s == 0 else None)
+                    force=force_b, extra_bias=steps[:, axis] if s == 0 else None,
+                    white_end=white, walk_integral_end=integral)
         if turn_steps is not None and p + 1 < procedure.positions:
             walk += math.sqrt(schedule.gaps[p]) * turn_steps[:, p]
-    rate = demodulate(procedure, op.configuration, means[:, :, 0, :])
-    force = demodulate(procedure, op.configuration, means[:, :, 1, :])
-    truth_az = true_case_azimuth(op, pitch, roll)
-    estimate = estimate_case_azimuth(op, rate, force, east_half=truth_az >= 0,
-                                     algorithm=estimator(op, options))
-    return alignment.wrap_angle(estimate - truth_az)
+    return azimuth_from_means(op, pitch, roll, means, options)
 
 
 def _turn_walk_steps(generators: Sequence[np.random.Generator] | None, gaps: int) -> np.ndarray:
@@ -788,6 +845,180 @@ def _turn_walk_steps(generators: Sequence[np.random.Generator] | None, gaps: int
     if generators is None:
         raise ValueError("noise needs one random generator per run")
     return np.array([gen.standard_normal((gaps, 2, 3)) for gen in generators]).reshape(-1, gaps, 2, 3)
+
+
+# --------------------------------------------------------------------------- each term alone
+
+@dataclass
+class NoiseRecord:
+    """The noise every channel of a batch drew, dwell by dwell (one position: one dwell).
+
+    Filled by :func:`simulate_runs` and :func:`simulate_indexed_runs`. Arrays (runs, P, 2, 3):
+    sensor 0 the gyros, 1 the accelerometers, then axis x, y, z. ``white``: R·W, the white
+    noise's part of the dwell's θ(T_d); ``walk_start``: B(a_p), and ``walk_integral``: the
+    integral over the dwell of B − B(a_p), for the unit bias walk B of the channel, whose
+    density was ``walk_density`` (runs, 2, 3); ``white_density`` (2,): the white noise
+    densities R of the gyros and accelerometers (:func:`cumulative_output`, :func:`dwell_output`).
+    ``perpendicular``: (start, integral) of a second unit walk independent of B
+    (:func:`perpendicular_walk`), needed only when two walks share a channel.
+    """
+
+    white: np.ndarray
+    walk_integral: np.ndarray
+    walk_start: np.ndarray
+    white_density: np.ndarray
+    walk_density: np.ndarray
+    perpendicular: tuple[np.ndarray, np.ndarray] | None = None
+
+    @classmethod
+    def empty(cls, runs: int, positions: int = 1) -> NoiseRecord:
+        """A record of ``runs`` runs over ``positions`` dwells, no noise yet."""
+        shape = (runs, positions, 2, 3)
+        return cls(np.zeros(shape), np.zeros(shape), np.zeros(shape), np.zeros(2),
+                   np.zeros((runs, 2, 3)))
+
+    def ends(self, p: int, s: int, axis: int) -> tuple[np.ndarray, np.ndarray]:
+        """Views that receive channel (s, axis)'s noise over dwell ``p``: R·W and ∫(B − B(a_p))."""
+        return self.white[:, p, s, axis], self.walk_integral[:, p, s, axis]
+
+    def note_densities(self, s: int, triad: TriadErrors, total: float) -> None:
+        """Keep the densities sensor ``s``'s noise was drawn with (``total``: the record's T)."""
+        self.white_density[s] = triad.noise_density
+        self.walk_density[:, s, :] = triad.bias_walk_density(total)
+
+
+def perpendicular_walk(generators: Sequence[np.random.Generator], dwell: float,
+                       gaps: Sequence[float] = ()) -> tuple[np.ndarray, np.ndarray]:
+    """A unit bias walk B⊥ per run and channel: (B⊥(a_p), ∫ over dwell p of B⊥ − B⊥(a_p)).
+
+    Both of shape (runs, P, 2, 3), P = len(gaps) + 1 dwells of ``dwell`` s, ``gaps[p]`` s
+    between dwell p and p + 1. Exact at the dwells' ends, like :func:`_integrated_wiener` over
+    one step: per dwell two unit normals z₁, z₂ give ΔB⊥ = √T_d·z₁ and the integral
+    T_d^{3/2}·(z₁/2 + z₂/(2√3)); a third z₃ the increment √gap·z₃ over the following gap.
+    Per run from its generator: one block of (3, P, 2, 3) normals.
+    """
+    positions = len(gaps) + 1
+    shape = (3, positions, 2, 3)
+    z = np.array([gen.standard_normal(shape) for gen in generators]).reshape(-1, *shape)
+    integral = dwell**1.5 * (0.5 * z[:, 0] + z[:, 1] / (2.0 * math.sqrt(3.0)))
+    gap = np.array([*gaps, 0.0], dtype=float)[None, :, None, None]
+    step = math.sqrt(dwell) * z[:, 0] + np.sqrt(gap) * z[:, 2]
+    start = np.zeros_like(step)
+    start[:, 1:] = np.cumsum(step[:, :-1], axis=1)
+    return start, integral
+
+
+def alone_walk(record: NoiseRecord, p: int, s: int, axis: int, density: np.ndarray,
+               sign: float) -> tuple[np.ndarray, np.ndarray]:
+    """(B_i(a_p), ∫ over dwell p of B_i − B_i(a_p)) of one walk of density Q_i (``density``) alone.
+
+    The record's unit walk B has density Q = √(Σ Q_i²) of the walks sharing the channel (rate
+    random walk K, in-run random walk d/√T; :meth:`TriadErrors.bias_walk_density`). With
+    c = Q_i/Q, B_i = c·B + sign·√(1 − c²)·B⊥ (B⊥ the record's perpendicular walk) is a unit
+    Wiener process; two walks of opposite ``sign`` are independent and sum back to Q·B. One
+    walk (Q_i = Q) is the record's B itself; a channel without the walk (Q_i = 0) gets B, which
+    its zero density ignores.
+    """
+    total = record.walk_density[:, s, axis]
+    start, integral = record.walk_start[:, p, s, axis], record.walk_integral[:, p, s, axis]
+    if not np.any(density > 0) or np.array_equal(density, total):
+        return start, integral
+    if record.perpendicular is None:
+        raise ValueError("two walks share a channel: the record needs its perpendicular walk")
+    c = np.divide(density, total, out=np.zeros_like(density), where=total > 0)
+    rest = sign * np.sqrt(np.clip(1.0 - c**2, 0.0, None))
+    perp_start, perp_integral = record.perpendicular
+    return (c * start + rest * perp_start[:, p, s, axis],
+            c * integral + rest * perp_integral[:, p, s, axis])
+
+
+def mean_from_end(triad: TriadErrors, truth: np.ndarray, axis: int, *, dwell: float, start: float,
+                  total: float, phase: np.ndarray, white: np.ndarray, walk_start: np.ndarray,
+                  walk_integral: np.ndarray, force: np.ndarray | None = None,
+                  extra_bias: np.ndarray | None = None) -> np.ndarray:
+    """Mean output of one sensor over a dwell [a, a + T_d] from θ at its end, shape (runs,).
+
+    The increments of a dwell sum to the counter's reading difference N(T_d) − N(0), pulses of
+    μ (N = floor(θ/μ + φ), :func:`quantized_increments`), or, without a pulse, to θ(T_d): the
+    sum telescopes, so the mean needs only the end value
+
+        θ(T_d) = (m + slope·a + Q·B(a))·T_d + slope·T_d²/2 + R·W(T_d) + Q·∫B_a
+
+    of :func:`dwell_output` (m from :func:`mean_output` at ``truth`` plus ``extra_bias``; slope
+    = d/T under ``ramp`` with T = ``total``; Q the bias walk density at T), given the noise
+    parts: ``white`` = R·W(T_d), ``walk_start`` = B(a) and ``walk_integral`` = ∫B_a of a unit
+    walk. Equals :func:`dwell_output` on the same noise (one position, a = 0, B(0) = 0,
+    T = T_d: :func:`average_output`) up to rounding.
+    """
+    runs = triad.runs
+    slope = triad.drift[:, axis] / total if triad.drift_law == "ramp" else np.zeros(runs)
+    density = triad.bias_walk_density(total)[:, axis]
+    mean = mean_output(triad, truth, axis, force) + slope * start + density * walk_start
+    if extra_bias is not None:
+        mean = mean + extra_bias
+    theta = (0.5 * slope * dwell + mean) * dwell + white + density * walk_integral
+    if triad.pulse > 0:
+        counts = np.floor(theta / triad.pulse + phase) - np.floor(phase)
+        return counts * triad.pulse / dwell
+    return theta / dwell
+
+
+def alone_means(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray, alone: RunErrors,
+                record: NoiseRecord, rate_hz: float, schedule: DwellSchedule | None = None,
+                truths: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
+    """Dwell means (runs, P, 2, 3) of the runs with only the errors ``alone``, on ``record``'s noise.
+
+    ``alone``: one term's errors from the same draws as the pass that filled ``record``
+    (:func:`errors_from_draws` at :meth:`ErrorLevels.only`); its noise is the noise that pass
+    drew for the term (the white noise scaled by the term's density, 0 or 1; its walk by
+    :func:`alone_walk`), so each term costs no samples: :func:`mean_from_end` per channel and
+    dwell. The truths are those of :func:`simulate_runs` (one position) or of
+    :func:`simulate_indexed_runs` at the term's own stop angles and bias steps; ``truths``:
+    their case-frame ω_b, f_b (:func:`true_outputs`) if already known.
+    """
+    procedure = op.procedure
+    if procedure.indexed:
+        schedule = schedule or DwellSchedule.of(procedure, op.alignment_time, rate_hz)
+        dwell, total, starts = schedule.dwell, schedule.total, schedule.starts
+        stops = procedure.stops()
+    else:
+        dwell = total = TimeGrid.for_duration(op.alignment_time, rate_hz).duration
+        starts, stops = (0.0,), [0]
+    rate_case, force_case = truths if truths is not None else true_outputs(op, pitch, roll)
+    runs = alone.runs
+    table = alone.turntable or TurnErrors.zeros(runs, procedure.turns)
+    triads = (alone.gyro, alone.accel)
+    means = np.zeros((runs, len(starts), 2, 3))
+    for p, stop in enumerate(stops):
+        steps: np.ndarray | None = None
+        rate_b, force_b = rate_case, force_case
+        if procedure.indexed:
+            rate_b, force_b = dwell_truths(rate_case, force_case,
+                                           procedure.angles[p] + table.stop_angle(stop))
+            steps = table.bias_steps(stop)
+        for s, (triad, truth) in enumerate(zip(triads, (rate_b, force_b), strict=True)):
+            drawn = float(record.white_density[s])
+            if triad.noise_density > 0 and drawn == 0:
+                raise ValueError("the record holds no white noise for this term")
+            white_scale = triad.noise_density / drawn if drawn > 0 else 0.0
+            density = triad.bias_walk_density(total)
+            sign = 1.0 if triad.walk_density > 0 else -1.0
+            for axis in sensor_axes(op.configuration):
+                phase = (triad.phase[:, axis] if p == 0 or alone.dwell_phase is None
+                         else alone.dwell_phase[:, p - 1, s, axis])
+                walk_start, walk_integral = alone_walk(record, p, s, axis, density[:, axis], sign)
+                means[:, p, s, axis] = mean_from_end(
+                    triad, truth, axis, dwell=dwell, start=starts[p], total=total, phase=phase,
+                    white=white_scale * record.white[:, p, s, axis], walk_start=walk_start,
+                    walk_integral=walk_integral, force=force_b,
+                    extra_bias=steps[:, axis] if s == 0 and steps is not None else None)
+    return means
+
+
+def walks_share_a_channel(errors: RunErrors) -> bool:
+    """Whether a channel has both a rate random walk and an in-run random walk (two terms, one B)."""
+    return any(t.walk_density > 0 and t.drift_law == "random_walk" and bool(np.any(t.drift != 0))
+               for t in (errors.gyro, errors.accel))
 
 
 # --------------------------------------------------------------------------- Monte Carlo
@@ -927,11 +1158,80 @@ def run_generators(seed: int, start: int, stop: int,
     return [np.random.Generator(np.random.SFC64(c)) for c in children]
 
 
+TERM_STREAM = 0x7465726D
+"""Root entropy tag of the per-term pass's own draws (the perpendicular walks): independent of
+the runs' streams, so the runs of all terms are the same with or without the terms alone."""
+
+
+@dataclass(frozen=True)
+class ChunkTask:
+    """One unit of Monte Carlo work: runs ``start`` … ``stop`` − 1 (picklable, for an executor).
+
+    ``terms``: the terms also simulated alone (:func:`simulate_chunk`).
+    """
+
+    op: OperatingPoint
+    levels: ErrorLevels
+    seed: int
+    start: int
+    stop: int
+    rate_hz: float
+    options: ModelOptions
+    terms: tuple[str, ...] = ()
+
+
+def simulate_chunk(task: ChunkTask) -> np.ndarray:
+    """Azimuth errors (rad) of the task's runs: all terms, then each of ``task.terms`` alone.
+
+    Shape (1 + len(terms), stop − start). A pure function of the task: run i's numbers come
+    from child i of ``SeedSequence(seed)`` (:func:`run_generators`), whatever the chunk. Each
+    term alone shares the pass of all terms: its errors are the same draws at its level only
+    (:func:`errors_from_draws`), its noise the noise that pass drew for it (:class:`NoiseRecord`,
+    :func:`alone_means`); the terms are additive before the estimator, which is run once per
+    term (:func:`azimuth_from_means`). Quantisation alone counts pulses of the error-free θ
+    from the run's phase, as a simulation of that term alone does.
+    """
+    op, options = task.op, task.options
+    runs = task.stop - task.start
+    gens = run_generators(task.seed, task.start, task.stop)
+    draws = StandardDraws.draw(gens, op.procedure)
+    errors = errors_from_draws(draws, task.levels, op.configuration, options.in_run, op.procedure)
+    pitch, roll = draws.tilt_sign[:, 0] * op.max_tilt, draws.tilt_sign[:, 1] * op.max_tilt
+    indexed = op.procedure.indexed
+    record = NoiseRecord.empty(runs, op.procedure.positions if indexed else 1) if task.terms else None
+    out = np.empty((1 + len(task.terms), runs))
+    schedule = DwellSchedule.of(op.procedure, op.alignment_time, task.rate_hz) if indexed else None
+    if schedule is not None:
+        out[0] = simulate_indexed_runs(op, pitch, roll, errors, task.rate_hz, gens, options,
+                                       schedule, record=record)
+        dwell, gaps = schedule.dwell, schedule.gaps
+    else:
+        grid = TimeGrid.for_duration(op.alignment_time, task.rate_hz)
+        out[0] = simulate_runs(op, pitch, roll, errors, task.rate_hz, gens, grid, options,
+                               record=record)
+        dwell, gaps = grid.duration, ()
+    if record is None:
+        return out
+    if walks_share_a_channel(errors):
+        extra = run_generators(task.seed, task.start, task.stop, stream=TERM_STREAM)
+        record.perpendicular = perpendicular_walk(extra, dwell, gaps)
+    truths = true_outputs(op, pitch, roll)
+    means = [alone_means(op, pitch, roll, errors_from_draws(draws, task.levels.only(tid),
+                                                            op.configuration, options.in_run,
+                                                            op.procedure),
+                         record, task.rate_hz, schedule, truths)
+             for tid in task.terms]
+    k = len(task.terms)  # one estimator call for every term: the runs of term j are rows j·runs …
+    out[1:] = azimuth_from_means(op, np.tile(pitch, k), np.tile(roll, k), np.concatenate(means),
+                                 options).reshape(k, runs)
+    return out
+
+
 def monte_carlo(op: OperatingPoint, levels: ErrorLevels, runs: int, seed: int,
                 rate_hz: float = DEFAULT_RATE_HZ, *, workers: int | None = None,
                 chunk_bytes: int = CHUNK_BYTES, progress: Progress | None = None,
                 progress_offset: int = 0, progress_total: int | None = None,
-                options: ModelOptions | None = None) -> np.ndarray:
+                options: ModelOptions | None = None, executor: Executor | None = None) -> np.ndarray:
     """Azimuth errors (rad) of ``runs`` simulated alignments with errors drawn at ``levels``.
 
     Each run: tilt signs ±θ (``op.max_tilt``) for pitch and roll at random, the
@@ -941,9 +1241,41 @@ def monte_carlo(op: OperatingPoint, levels: ErrorLevels, runs: int, seed: int,
     explicit ``in_run_weight`` is not a law and is not simulated). A multi-position
     procedure (``op.procedure.indexed``) is simulated by :func:`simulate_indexed_runs`
     with the turntable's errors and each dwell's quantiser phase drawn per run. Runs are
-    processed in chunks of about ``chunk_bytes`` per work array (one dwell's samples) on
-    ``workers`` threads (default: the CPU count, at most 4).
+    processed in chunks of about ``chunk_bytes`` per work array (one dwell's samples,
+    :func:`simulate_chunk`) by ``executor`` (default: a :class:`LocalExecutor` of ``workers``
+    threads, the CPU count, at most 4); the result does not depend on either.
     """
+    return _monte_carlo(op, levels, runs, seed, rate_hz, (), workers=workers,
+                        chunk_bytes=chunk_bytes, progress=progress,
+                        progress_offset=progress_offset, progress_total=progress_total,
+                        options=options, executor=executor)[0]
+
+
+def monte_carlo_terms(op: OperatingPoint, levels: ErrorLevels, runs: int, seed: int,
+                      rate_hz: float, terms: Sequence[str], *, workers: int | None = None,
+                      chunk_bytes: int = CHUNK_BYTES, progress: Progress | None = None,
+                      options: ModelOptions | None = None, executor: Executor | None = None,
+                      ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """:func:`monte_carlo` of all terms, and the azimuth errors of each of ``terms`` alone.
+
+    One pass: the runs of all terms are those of :func:`monte_carlo` (the same seed gives the
+    same numbers), and each term alone is evaluated on that pass's draws and noise
+    (:func:`simulate_chunk`), at the cost of an estimator per term instead of a simulation.
+    A term alone is distributed as :func:`monte_carlo` at ``levels.only(term)`` (the same
+    numbers for a term without noise); its runs are correlated with the runs of all terms.
+    """
+    out = _monte_carlo(op, levels, runs, seed, rate_hz, tuple(terms), workers=workers,
+                       chunk_bytes=chunk_bytes, progress=progress, options=options,
+                       executor=executor)
+    return out[0], {tid: out[1 + k] for k, tid in enumerate(terms)}
+
+
+def _monte_carlo(op: OperatingPoint, levels: ErrorLevels, runs: int, seed: int, rate_hz: float,
+                 terms: tuple[str, ...], *, workers: int | None, chunk_bytes: int,
+                 progress: Progress | None, options: ModelOptions | None,
+                 executor: Executor | None, progress_offset: int = 0,
+                 progress_total: int | None = None) -> np.ndarray:
+    """(1 + len(terms), runs) azimuth errors: the chunks of :func:`simulate_chunk`, in run order."""
     options = ModelOptions() if options is None else options
     if runs < 1:
         raise SimulationInputError(f"expected at least 1 run, got {runs}", "runs")
@@ -951,28 +1283,17 @@ def monte_carlo(op: OperatingPoint, levels: ErrorLevels, runs: int, seed: int,
                 if op.procedure.indexed else None)
     grid = schedule.grid if schedule else TimeGrid.for_duration(op.alignment_time, rate_hz)
     per_chunk = max(1, min(runs, chunk_bytes // (8 * (grid.samples + 1))))
-    bounds = [(a, min(a + per_chunk, runs)) for a in range(0, runs, per_chunk)]
-    workers = workers or min(os.cpu_count() or 1, 4)
+    tasks = [ChunkTask(op, levels, seed, a, min(a + per_chunk, runs), float(rate_hz), options, terms)
+             for a in range(0, runs, per_chunk)]
+    executor = executor or LocalExecutor(workers or default_workers())
     total = progress_total if progress_total is not None else runs
-    results = np.empty(runs)
-
-    def chunk(bound: tuple[int, int]) -> tuple[tuple[int, int], np.ndarray]:
-        gens = run_generators(seed, *bound)
-        draws = StandardDraws.draw(gens, op.procedure)
-        errors = errors_from_draws(draws, levels, op.configuration, options.in_run, op.procedure)
-        pitch, roll = draws.tilt_sign[:, 0] * op.max_tilt, draws.tilt_sign[:, 1] * op.max_tilt
-        if schedule is not None:
-            return bound, simulate_indexed_runs(op, pitch, roll, errors, rate_hz, gens, options,
-                                                schedule)
-        return bound, simulate_runs(op, pitch, roll, errors, rate_hz, gens, grid, options)
-
+    results = np.empty((1 + len(terms), runs))
     done = 0
-    with ThreadPoolExecutor(max_workers=workers) as pool:
-        for (a, b), values in pool.map(chunk, bounds):
-            results[a:b] = values
-            done += b - a
-            if progress is not None:
-                progress(progress_offset + done, total)
+    for task, values in zip(tasks, executor.map(simulate_chunk, tasks), strict=True):
+        results[:, task.start:task.stop] = values
+        done += task.stop - task.start
+        if progress is not None:
+            progress(progress_offset + done, total)
     return results
 
 
@@ -1226,9 +1547,13 @@ def spec_levels(spec: Spec) -> tuple[ErrorLevels, list[str]]:
 
 def simulate_spec(spec: Spec, runs: int, seed: int, rate_hz: float | None = None, *,
                   per_term: bool = False, workers: int | None = None,
-                  progress: Progress | None = None) -> SpecSimulation:
+                  progress: Progress | None = None,
+                  executor: Executor | None = None) -> SpecSimulation:
     """Simulate ``runs`` alignments of ``spec`` (and, with ``per_term``, each error alone).
 
+    ``per_term`` costs one pass (:func:`monte_carlo_terms`): the runs of all terms are the
+    same with or without it. ``executor`` runs the chunks of runs (default: ``workers``
+    threads here, :mod:`gyroreq.analyses.executor`); the result does not depend on it.
     Raises :class:`gyroreq.errors.InputError` for what cannot be simulated.
     """
     from gyroreq.analyses.budget import compute_budget
@@ -1258,20 +1583,18 @@ def simulate_spec(spec: Spec, runs: int, seed: int, rate_hz: float | None = None
     budget = compute_budget(spec)
     levels, remarks = spec_levels(spec)
     active = [tid for i, tid in enumerate(TERM_IDS) if levels.scale[i] > 0]
-    total = runs * (1 + (len(active) if per_term else 0))
     t0 = time.perf_counter()
-    errors = monte_carlo(op, levels, runs, seed, rate_hz, workers=workers, progress=progress,
-                         progress_total=total, options=options)
-    term_errors = None
+    term_errors: dict[str, np.ndarray] | None = None
     term_expected = None
     if per_term:
-        term_errors = {}
-        for k, tid in enumerate(active):
-            term_errors[tid] = monte_carlo(op, levels.only(tid), runs, seed, rate_hz, workers=workers,
-                                           progress=progress, progress_offset=runs * (k + 1),
-                                           progress_total=total, options=options)
+        errors, term_errors = monte_carlo_terms(op, levels, runs, seed, rate_hz, active,
+                                                workers=workers, progress=progress,
+                                                options=options, executor=executor)
         term_expected = expected_sigmas(op, levels, duration, fixed_end_phase=True,
                                         options=options)
+    else:
+        errors = monte_carlo(op, levels, runs, seed, rate_hz, workers=workers, progress=progress,
+                             options=options, executor=executor)
     if spec.op.heading is None:
         remarks.append("Heading 'worst' is simulated at A = 45° (ψ' = 45°).")
     if dwell is not None:

@@ -2,7 +2,9 @@
 
 A use case over the model (like :mod:`gyroreq.analyses.curves`): at each grid point the
 sensitivities are re-evaluated with one field changed and multiplied by the spec's
-sensor values; each point gets the verdict of the spec's requirement.
+sensor values; each point gets the verdict of the spec's requirement. The points are
+independent units of work (:func:`sweep_point`), handed to an executor
+(:mod:`gyroreq.analyses.executor`: here, or a Dask cluster) with the same result.
 """
 
 from __future__ import annotations
@@ -13,9 +15,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from gyroreq.analyses.curves import GridPointError, errors_along
+from gyroreq.analyses.executor import Executor, LocalExecutor
 from gyroreq.errors import InputError
 from gyroreq.inputs.schema import QUANTITY_FIELDS, SWEEPABLE_FIELDS
 from gyroreq.inputs.spec import Spec
+from gyroreq.model import ModelOptions, OperatingPoint
 from gyroreq.model.combination import combine_rss, combine_sum
 from gyroreq.terms import TERM_IDS
 
@@ -76,22 +80,52 @@ def grid(start: float, stop: float, steps: int, log: bool) -> np.ndarray:
     return np.linspace(start, stop, steps)
 
 
+@dataclass(frozen=True)
+class SweepPoint:
+    """One unit of a sweep's work: the model at ``op`` with ``attribute`` = ``value`` (SI)."""
+
+    op: OperatingPoint
+    options: ModelOptions
+    values_si: np.ndarray
+    attribute: str
+    value: float
+
+
+def sweep_point(point: SweepPoint) -> np.ndarray | str:
+    """ΔA_i (rad) of every term at one grid value, or why the model cannot be evaluated there.
+
+    The reason is returned, not raised, so that the caller reports the first failing value in
+    grid order whatever ran the points.
+    """
+    try:
+        return errors_along(point.op, point.options, point.values_si, point.attribute,
+                            np.array([point.value]))[0]
+    except GridPointError as err:
+        return str(err.cause)
+
+
 def run_sweep(spec: Spec, field: str, start_si: float, stop_si: float, steps: int,
-              log: bool = False) -> Sweep:
-    """The direct budget of ``spec`` at each value of ``field`` (SI) on the grid."""
+              log: bool = False, *, executor: Executor | None = None) -> Sweep:
+    """The direct budget of ``spec`` at each value of ``field`` (SI) on the grid.
+
+    ``executor`` evaluates the points (:func:`sweep_point`; default: in order, here).
+    """
     from gyroreq.inputs.units import from_si
 
     attribute, dimension, unit = SWEEPABLE[field]
     values = grid(start_si, stop_si, steps, log)
     for value in values:
         _check_domain(field, float(value))
-    try:
-        errors = errors_along(spec.op, spec.options, spec.values_si(), attribute, values)
-    except GridPointError as err:
-        shown = from_si(err.value, dimension, unit)
-        raise InputError(f"at {shown:g} {unit}: {err.cause}", file=spec.file, field="--from/--to") from None
+    values_si = spec.values_si()
+    points = [SweepPoint(spec.op, spec.options, values_si, attribute, float(v)) for v in values]
+    rows = []
+    for point, row in zip(points, (executor or LocalExecutor()).map(sweep_point, points), strict=True):
+        if isinstance(row, str):
+            shown = from_si(point.value, dimension, unit)
+            raise InputError(f"at {shown:g} {unit}: {row}", file=spec.file, field="--from/--to")
+        rows.append(row)
     shown_grid = np.array([from_si(float(v), dimension, unit) for v in values])
-    return Sweep(spec, field, unit, shown_grid, errors)
+    return Sweep(spec, field, unit, shown_grid, np.array(rows))
 
 
 def _check_domain(field: str, value: float) -> None:

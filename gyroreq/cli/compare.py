@@ -6,6 +6,7 @@ import argparse
 
 from gyroreq.cli.common import (
     add_report_arguments,
+    add_scheduler_arguments,
     load_spec_and_warn,
     output_format,
     write_report,
@@ -23,7 +24,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                     "tolerances, terms not assessed. Ranked by margin. Exit 0 if some "
                     "candidate meets the requirement, 1 if none does, 2 on invalid input, "
                     "3 if the spec's allocation is infeasible (as gyroreq report).")
-    p.add_argument("spec", metavar="SPEC", help="YAML spec file with a requirement")
+    p.add_argument("spec", metavar="SPEC", help="YAML spec file with a requirement (- for standard input)")
     p.add_argument("datasheets", metavar="DATASHEET", nargs="*",
                    help="datasheet files or globs (default: the spec's candidates)")
     p.add_argument("--gyro", action="append", default=[], metavar="GYRO.yaml",
@@ -34,11 +35,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="assess every candidate under each of these alignment procedures "
                         "(comma-separated: 1, 2, 4, 2-symmetric, 4-symmetric) and rank by its "
                         "best (the spec's time per turn)")
+    add_scheduler_arguments(p, "candidates (not with --procedures, which runs here)")
     add_report_arguments(p, FORMATS, run)
 
 
 def run(args: argparse.Namespace) -> int:
     from gyroreq.analyses.compare import candidates_from_paths, candidates_from_spec, compare
+    from gyroreq.analyses.executor import executor_for
     from gyroreq.analyses.reporting import provenance
     from gyroreq.errors import InputError
     from gyroreq.report.compare_document import compare_document
@@ -54,7 +57,8 @@ def run(args: argparse.Namespace) -> int:
     else:
         candidates = candidates_from_spec(spec)
     if args.procedures is None:
-        result = compare(spec, candidates)
+        with executor_for(args.scheduler, args.dask) as executor:  # connects before any work
+            result = compare(spec, candidates, executor=executor)
         document = compare_document(result)
         document["provenance"] = provenance(spec)
         write_report(document, fmt, args)
@@ -62,7 +66,9 @@ def run(args: argparse.Namespace) -> int:
     from gyroreq.analyses.compare_procedures import compare_procedures, parse_procedures
     from gyroreq.report.compare_document import procedure_comparison_document
 
-    comparison = compare_procedures(spec, candidates, parse_procedures(args.procedures))
+    names = parse_procedures(args.procedures)
+    with executor_for(args.scheduler, args.dask) as executor:  # connects before any work
+        comparison = compare_procedures(spec, candidates, names, executor=executor)
     names = [p.name for p in comparison.procedures]
     own = spec.op.procedure.name
     k = names.index(own) if own in names and comparison.results[names.index(own)] else \

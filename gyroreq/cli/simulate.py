@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, Any, TextIO
 from gyroreq.cli.common import (
     add_dpi_argument,
     add_report_arguments,
+    add_scheduler_arguments,
     check_dpi,
     load_spec_and_warn,
     output_format,
@@ -38,7 +39,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                     "increments, averaging, the alignment algorithm) and compare the azimuth-error "
                     "distribution with the analytic budget. Exit 1 when the simulated error at the "
                     "requirement's level exceeds the requirement.")
-    p.add_argument("spec", metavar="SPEC", help="YAML spec file")
+    p.add_argument("spec", metavar="SPEC", help="YAML spec file (- for standard input)")
     p.add_argument("--runs", type=int, default=1000, help="number of simulated alignments (default 1000)")
     p.add_argument("--seed", type=int, default=0, help="random seed; the same seed gives the same result")
     p.add_argument("--rate", type=float, default=None, metavar="HZ",
@@ -50,7 +51,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--noise-records", type=int, default=None, metavar="N",
                    help="independent records in the noise study (default 32)")
     p.add_argument("--workers", type=int, default=None, metavar="N",
-                   help="threads (default: CPU count, at most 4)")
+                   help="threads (default: CPU count, at most 4); with --dask, the local "
+                        "cluster's worker processes")
+    add_scheduler_arguments(p, "chunks of runs")
     p.add_argument("--plot", metavar="FILE", default=None,
                    help="write the histogram (and the noise study's A(t)) to FILE (.png, .svg, .pdf)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
@@ -101,6 +104,7 @@ def _check_plot(path: str | None) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from gyroreq.analyses.executor import default_workers, executor_for
     from gyroreq.analyses.simulate import simulate_spec
     from gyroreq.report.simulation import simulation_document
 
@@ -118,8 +122,10 @@ def run(args: argparse.Namespace) -> int:
     spec = load_spec_and_warn(args.spec, args.overrides)
     show = not args.no_progress and sys.stderr.isatty()
     progress = ProgressBar(sys.stderr, "simulate") if show else None
-    sim = simulate_spec(spec, args.runs, args.seed, args.rate, per_term=args.per_term,
-                        workers=args.workers, progress=progress)
+    with executor_for(args.scheduler, args.dask, args.workers,
+                      local_default=default_workers()) as executor:  # connects before any work
+        sim = simulate_spec(spec, args.runs, args.seed, args.rate, per_term=args.per_term,
+                            workers=args.workers, progress=progress, executor=executor)
     document = simulation_document(sim)
     from gyroreq.analyses.reporting import provenance
 
