@@ -20,6 +20,10 @@ SOLVE_FOR = ("alignment.time", "alignment.positions")
 """What ``--solve-for`` can solve for: the readiness time, and the procedure with the
 shortest readiness time."""
 
+ALLOCATION_FAILED = 4
+"""Exit code of a report whose allocation failed on every solver retry (the direct budget is
+still written)."""
+
 
 @dataclass(frozen=True)
 class Report:
@@ -29,6 +33,9 @@ class Report:
     budget: BudgetResult
     inverse: InverseResult | None = None
     readiness: Readiness | None = None
+    allocation_failure: str | None = None
+    """Why the solver gave no allocation (every retry failed): the report is the direct
+    budget alone, and the CLI exits :data:`ALLOCATION_FAILED`."""
 
     @property
     def met(self) -> bool | None:
@@ -42,11 +49,15 @@ def build_report(spec: Spec, *, with_curves: bool = False, with_allocation: bool
     ``with_curves`` adds ΔA(T) and ΔA(φ) for plots; with a requirement (and
     ``with_allocation``) the balanced tolerances are added (an infeasible requirement
     raises :class:`~gyroreq.errors.InfeasibleError`); ``solve_for="alignment.time"`` adds
-    the readiness time.
+    the readiness time. When the solver fails on every retry
+    (:class:`~gyroreq.solve.allocate.SolverError`) the report keeps the direct budget, its
+    ``allocation_failure`` says why and the sections that need an allocation are left out.
     """
     from gyroreq.report.document import budget_document
+    from gyroreq.solve.allocate import SolverError
 
     ranged = None
+    failure: str | None = None
     if spec.latitude_range is not None or (spec.requirement is not None
                                            and spec.requirement.sec_latitude):
         from gyroreq.solve.latitude_range import (
@@ -55,21 +66,30 @@ def build_report(spec: Spec, *, with_curves: bool = False, with_allocation: bool
             spec_at,
         )
 
+        ranged_failure: SolverError | None = None
         if with_allocation and spec.requirement is not None:
-            ranged = allocate_over_range(spec)
+            try:
+                ranged = allocate_over_range(spec)
+            except SolverError as err:
+                ranged_failure = err
+        if ranged is not None:
             spec = ranged.spec
         else:
             spec = spec_at(spec, binding_latitude(spec))
+            failure = None if ranged_failure is None else str(ranged_failure)
     result = compute_budget(spec)
     document = budget_document(result)
     document["provenance"] = provenance(spec)
     inverse = readiness = None
-    if with_allocation and spec.requirement is not None:
+    if with_allocation and spec.requirement is not None and failure is None:
         from gyroreq.report.allocation_document import allocation_document
         from gyroreq.solve.inverse import compute_allocation
 
-        inverse = ranged.inverse if ranged is not None else compute_allocation(spec)
-        document = allocation_document(document, inverse)
+        try:
+            inverse = ranged.inverse if ranged is not None else compute_allocation(spec)
+            document = allocation_document(document, inverse)
+        except SolverError as err:
+            failure = str(err)
     if ranged is not None:
         document["latitude_range"] = _latitude_range_document(spec, ranged)
         document["remarks"] = [*document.get("remarks", []),
@@ -83,8 +103,17 @@ def build_report(spec: Spec, *, with_curves: bool = False, with_allocation: bool
         if solve_for == "alignment.time":
             readiness = solve_readiness(spec)
             document["readiness"] = readiness_document(readiness)
-    if solve_for == "alignment.positions" or (spec.op.procedure.indexed and spec.requirement):
-        document["procedures"] = _procedures(spec, design=solve_for == "alignment.positions")
+    if failure is None and (solve_for == "alignment.positions"
+                            or (spec.op.procedure.indexed and spec.requirement)):
+        try:
+            document["procedures"] = _procedures(spec, design=solve_for == "alignment.positions")
+        except SolverError as err:
+            failure = str(err)
+    if failure is not None:
+        document["allocation_failure"] = {
+            "reason": failure, "exit_code": ALLOCATION_FAILED,
+            "shown": "the direct budget only: the balanced tolerances, and what depends on "
+                     "them, could not be computed"}
     from gyroreq.analyses.reference import reference_columns
     from gyroreq.report.document import attach_reference
 
@@ -93,7 +122,8 @@ def build_report(spec: Spec, *, with_curves: bool = False, with_allocation: bool
         from gyroreq.analyses.curves import curves_document
 
         document["curves"] = curves_document(spec.op, spec.options, spec.values_si())
-    return Report(document=document, budget=result, inverse=inverse, readiness=readiness)
+    return Report(document=document, budget=result, inverse=inverse, readiness=readiness,
+                  allocation_failure=failure)
 
 
 def _latitude_range_document(spec: Spec, ranged: RangeAllocation) -> dict[str, Any]:

@@ -1,7 +1,8 @@
 """The ``gyroreq`` command line: argument parsing, exit codes, files.
 
 Exit codes: 0 ok, 1 a check failed / requirement not met, 2 invalid input (one line
-on stderr naming the file and the field), 3 infeasible requirement, 130 interrupted
+on stderr naming the file and the field), 3 infeasible requirement, 4 the solver failed on
+every retry (``report`` still writes the direct budget and says so), 130 interrupted
 (Ctrl-C: one line, no output file written, no temporary file left).
 
 A SPEC argument of ``-`` reads the spec from standard input (``<stdin>`` in messages).

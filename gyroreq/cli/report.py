@@ -61,7 +61,17 @@ def run(args: argparse.Namespace) -> int:
                          file=spec.file, field="requirement")
     report = build_report(spec, with_curves=needs_curves(fmt, args.template),
                           solve_for=args.solve_for)
+    if report.allocation_failure is not None and fmt in ("reqs", "reqif"):
+        from gyroreq.solve.allocate import SolverError
+
+        raise SolverError(f"the allocation failed, so there are no requirements to write "
+                          f"({report.allocation_failure}); the other formats write the direct "
+                          "budget")
     write_report(report.document, fmt, args)
+    if report.allocation_failure is not None:
+        from gyroreq.analyses.reporting import ALLOCATION_FAILED
+
+        return ALLOCATION_FAILED
     if report.budget.impossible:
         return 1  # gyrocompassing impossible: a failure whether or not a requirement is given
     return 0 if report.met in (True, None) else 1

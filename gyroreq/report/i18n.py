@@ -189,6 +189,8 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "binding_max": "ceiling",
         "binding_fixed": "held",
         "allocation": "Balanced allocation",
+        "allocation_failed": "The allocation failed:",
+        "allocation_failed_shown": "This report is the direct budget only; the balanced tolerances could not be computed (exit code {code}).",
         "allocation_summary": "Solved by the {method} path, objective `{objective}`: the "
                               "tolerances' combined error is {total}′ ({combine}, {level}); "
                               "budget shadow price {price} (∂Σw·log x/∂log target).",
@@ -357,6 +359,8 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "binding_max": "верхняя граница",
         "binding_fixed": "фиксировано",
         "allocation": "Согласованное распределение",
+        "allocation_failed": "Распределение не вычислено:",
+        "allocation_failed_shown": "Отчёт содержит только прямой бюджет ошибок; согласованные допуски вычислить не удалось (код выхода {code}).",
         "allocation_summary": "Решение {method}, критерий `{objective}`: суммарная ошибка при допусках "
                               "{total}′ ({combine}, {level}); теневая цена бюджета {price} (∂Σw·log "
                               "x/∂log требования).",
@@ -526,6 +530,8 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "binding_max": "верхня межа",
         "binding_fixed": "фіксовано",
         "allocation": "Узгоджений розподіл",
+        "allocation_failed": "Розподіл не обчислено:",
+        "allocation_failed_shown": "Звіт містить лише прямий бюджет похибок; узгоджені допуски обчислити не вдалося (код виходу {code}).",
         "allocation_summary": "Розв'язок {method}, критерій `{objective}`: сумарна похибка при допусках "
                               "{total}′ ({combine}, {level}); тіньова ціна бюджету {price} (∂Σw·log "
                               "x/∂log вимоги).",

@@ -53,7 +53,8 @@ ALLOCATION_TERM_KEYS: tuple[str, ...] = (
     "single_term_tolerance_si", "single_term_tolerance", "binding", "shadow_price")
 """The keys the balanced allocation adds to every report term (with a requirement only)."""
 
-REQUIREMENT_SECTIONS: tuple[str, ...] = ("allocation", "readiness", "latitude_range", "procedures")
+REQUIREMENT_SECTIONS: tuple[str, ...] = ("allocation", "readiness", "latitude_range", "procedures",
+                                         "allocation_failure")
 """Report sections that exist only with a requirement."""
 
 
@@ -417,6 +418,12 @@ def _report_schema() -> Schema:
                                      "total_arcmin": _arcmin("the total at T")}),
                             "the total around the answer"),
         }, description="--solve-for alignment.time: the readiness time"),
+        "allocation_failure": _object({
+            "reason": _string("why the solver gave no allocation on any retry"),
+            "exit_code": {"const": 4, "description": "the exit code of such a report"},
+            "shown": _string("what the report holds instead (the direct budget)"),
+        }, description="present when the allocation failed: the report is the direct budget "
+                       "and the sections that need an allocation are absent"),
         "procedures": _object({
             "spec": _string("the spec's procedure name"),
             "best": _string("the procedure with the shortest readiness (null: not designed)",
@@ -446,8 +453,13 @@ def _report_schema() -> Schema:
     schema = _object(properties, optional=optional)
     schema["allOf"] = [
         {"if": {"properties": {"requirement": {"type": "object"}}},
-         "then": {"required": ["allocation"],
-                  "properties": {"terms": {"items": {"required": list(ALLOCATION_TERM_KEYS)}}}},
+         "then": {"oneOf": [
+             {"required": ["allocation"],
+              "properties": {"allocation_failure": False,
+                             "terms": {"items": {"required": list(ALLOCATION_TERM_KEYS)}}}},
+             {"required": ["allocation_failure"],
+              "properties": {"allocation": False, "procedures": False,
+                             "terms": {"items": no_allocation_keys}}}]},
          "else": {"properties": {**{k: False for k in REQUIREMENT_SECTIONS},
                                  "terms": {"items": no_allocation_keys}}}},
         {"if": {"required": ["reference"]},

@@ -135,9 +135,10 @@ class InfeasibleAllocationError(InfeasibleError):
 
 
 class SolverError(GyroreqError):
-    """Clarabel did not return status ``optimal``, or its answer failed the numpy re-check."""
+    """Clarabel did not return status ``optimal`` on any retry, or its answer failed the numpy
+    re-check: exit code 4 (a failure of the solver, not of the input or the requirement)."""
 
-    exit_code = 1
+    exit_code = 4
 
 
 # --------------------------------------------------------------------------- problem
