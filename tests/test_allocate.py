@@ -404,3 +404,41 @@ def test_uniform_weights_of_any_scale_give_the_answer_for_one(objective, scale):
         assert scaled.budget_shadow_price == pytest.approx(base.budget_shadow_price, rel=1e-6)
     elif N * scale < 1e300:  # ∂(Σ w log x)/∂log target = Σ w_i = N·scale at an interior optimum
         assert scaled.budget_shadow_price == pytest.approx(N * scale, rel=1e-6)
+
+
+# --------------------------------------------------------------------------- many scenarios
+
+@pytest.mark.parametrize("combine", ["rss", "sum"])
+@pytest.mark.parametrize("objective", ["balanced", "reciprocal-cost"])
+def test_constraint_generation_gives_the_full_problems_answer(monkeypatch, combine, objective):
+    """Beyond WORKING_SET scenarios the budgets are generated as they bind; the answer must be
+    the one of the problem with every budget given to Clarabel at once (60 scenarios: the
+    full formulation still solves)."""
+    import gyroreq.solve.allocate as allocate_module
+
+    rng = np.random.default_rng(7)
+    problem = random_problem(rng, combine=combine, scenarios=60)
+    problem = AllocationProblem(problem.sensitivities, problem.target, free=problem.free,
+                                values=problem.values, lower=problem.lower, upper=problem.upper,
+                                weights=problem.weights, combine=combine, objective=objective)
+    generated = allocate(problem)
+    monkeypatch.setattr(allocate_module, "WORKING_SET", 10**6)
+    full = allocate(problem)
+    assert generated.polished and full.polished
+    np.testing.assert_allclose(generated.tolerance, full.tolerance, rtol=1e-8)
+    np.testing.assert_array_equal(generated.binding_scenarios, full.binding_scenarios)
+
+
+def test_a_thousand_scenarios_are_solved_and_verified():
+    """1000 scenarios (the model's 11 terms at 1000 random operating points) solve, and every
+    budget holds when recomputed here; the binding ones have a positive price."""
+    rng = np.random.default_rng(11)
+    base = 10.0 ** rng.uniform(-6, 0, size=N)
+    sens = base * rng.uniform(0.5, 1.5, size=(1000, N))
+    result = allocate(AllocationProblem(sens, 1e-3))
+    totals = np.sqrt(np.sum((sens * result.tolerance) ** 2, axis=1))
+    assert np.all(totals <= 1e-3 * (1 + 1e-9))
+    assert totals.max() == pytest.approx(1e-3, rel=1e-9)
+    assert result.polished and result.binding_scenarios.any()
+    assert np.all(result.scenario_shadow_price[result.binding_scenarios] > 0)
+    assert np.all(result.scenario_shadow_price[~result.binding_scenarios] == 0)

@@ -724,8 +724,54 @@ class RawSolution:
     ceiling_dual: np.ndarray
 
 
+WORKING_SET = 24
+"""The most scenario budgets Clarabel sees at once; more are generated as they bind."""
+
+
 def solve_clarabel_raw(norm: _Normalised, combine: Combine, objective: Objective,
                        start: np.ndarray | None = None, **settings: Any) -> RawSolution:
+    """Clarabel's answer for any number of scenarios K, by constraint generation beyond
+    :data:`WORKING_SET`.
+
+    With K ≤ :data:`WORKING_SET` this is :func:`solve_all_scenarios`. Otherwise Clarabel
+    solves the problem over a working set of scenarios (first: those whose budget the equal
+    share y = (min c/n)^{1/q} uses most); the budgets of all K are checked in numpy, the
+    most violated (up to half the working set) are added and the problem solved again, until
+    none is violated (to 1e-9). The feasible set of each subproblem contains the full one, so
+    its optimum, once feasible for all K, is the full problem's optimum; π is 0 for the
+    scenarios never added (their budgets do not bind). Memory and time grow with the
+    working set, not with K (1000 scenarios: benchmarks/allocate.py).
+    """
+    k_all = norm.r.shape[0]
+    if k_all <= WORKING_SET:
+        return solve_all_scenarios(norm, combine, objective, start, **settings)
+    q = budget_exponent(combine)
+    n = norm.w.size
+    share = (max(float(np.min(norm.capacity)), 1e-300) / n) ** (1.0 / q)
+    guess = np.clip(np.full(n, share), norm.lo, np.minimum(norm.hi, NO_CEILING)) if start is None \
+        else start
+
+    def usage(y: np.ndarray) -> np.ndarray:
+        return np.sum((norm.r * y) ** q, axis=1) / np.maximum(norm.capacity, 1e-300)
+
+    working = np.zeros(k_all, dtype=bool)
+    working[np.argsort(-usage(guess))[:WORKING_SET // 2]] = True
+    for _ in range(2 * k_all):
+        rows = np.flatnonzero(working)
+        sub = replace(norm, r=norm.r[rows], fixed_y=norm.fixed_y[rows], capacity=norm.capacity[rows])
+        raw = solve_all_scenarios(sub, combine, objective, start, **settings)
+        used = usage(raw.y)
+        violated = np.flatnonzero(~working & (used > 1.0 + 1e-9))
+        if violated.size == 0:
+            pi = np.zeros(k_all)
+            pi[rows] = raw.pi
+            return replace(raw, pi=pi)
+        working[violated[np.argsort(-used[violated])][:WORKING_SET // 2]] = True
+    raise SolverError("constraint generation over the scenarios did not converge")
+
+
+def solve_all_scenarios(norm: _Normalised, combine: Combine, objective: Objective,
+                        start: np.ndarray | None = None, **settings: Any) -> RawSolution:
     """Solve the normalised problem with Clarabel (DPP re-solve of :func:`compiled_problem`).
 
     Accepts only status ``optimal``. When Clarabel stops at ``optimal_inaccurate`` or
