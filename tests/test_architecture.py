@@ -16,7 +16,7 @@ import pytest
 from conftest import ROOT
 
 PACKAGE = ROOT / "gyroreq"
-BASE = {"gyroreq", "gyroreq.errors", "gyroreq.numbers", "gyroreq.terms"}
+BASE = {"gyroreq", "gyroreq.errors", "gyroreq.numbers", "gyroreq.terms", "gyroreq.inputfiles"}
 """Shared vocabulary: importable from every layer."""
 
 ALLOWED: dict[str, set[str]] = {

@@ -61,6 +61,7 @@ import numpy as np
 
 from gyroreq import __version__
 from gyroreq.errors import GyroreqError, InputError
+from gyroreq.inputfiles import record as record_input
 from gyroreq.inputs.conventions import ALLAN_FLICKER_FACTOR
 from gyroreq.inputs.units import si_factor
 
@@ -244,6 +245,7 @@ def read_log(path: str | os.PathLike[str]) -> Log:
     try:
         with open(p, "rb") as fh:
             digest = hashlib.file_digest(fh, "sha256").hexdigest()
+        record_input(p, "log")
     except OSError as exc:
         raise InputError(f"cannot read the log ({exc.strerror or exc})", file=name,
                          field="LOG") from None

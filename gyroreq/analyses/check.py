@@ -30,6 +30,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from gyroreq.errors import InputError
+from gyroreq.inputfiles import record as record_input
 from gyroreq.numbers import format_number
 from gyroreq.terms import TERM_IDS
 
@@ -186,6 +187,7 @@ def _check_report(spec: Any, settings: CheckSettings, report_file: str | None) -
     fresh = fresh_report(spec, stored, settings.report_lang)
     try:
         text = stored.read_text(encoding="utf-8")
+        record_input(stored, "stored report")
     except UnicodeDecodeError as exc:  # cannot equal a fresh (UTF-8) render: stale
         return [Finding(str(stored), None, "report",
                         f"stale: not UTF-8 text (byte {exc.start}); regenerate it with -o {stored}")]

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from gyroreq.errors import InputError
+from gyroreq.inputfiles import record as record_input
 
 VERDICT_ORDER: dict[str | None, int] = {"met": 0, None: 1, "not_assessed": 1, "not_met": 2,
                                         "impossible": 3}
@@ -30,6 +31,7 @@ def load_side(path: str) -> dict[str, Any]:
     if path.lower().endswith(".json"):
         try:
             doc = json.loads(Path(path).read_text(encoding="utf-8"))
+            record_input(path, "JSON report")
         except FileNotFoundError:
             raise InputError("file not found", file=path) from None
         except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:

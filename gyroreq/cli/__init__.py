@@ -20,6 +20,7 @@ from gyroreq import __version__
 from gyroreq.cli.common import refuse_overwriting_inputs, refuse_reading_stdin_twice
 from gyroreq.cli.examples import epilog
 from gyroreq.errors import GyroreqError
+from gyroreq.inputfiles import clear as clear_inputs
 
 COMMANDS = ("report", "check", "compare", "schema", "simulate", "sweep", "example", "interchange",
             "allan", "diff", "completion")
@@ -61,6 +62,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; returns the exit code."""
+    clear_inputs()
     try:
         args = build_parser().parse_args(argv)
         refuse_overwriting_inputs(args)

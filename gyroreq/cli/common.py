@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from gyroreq.errors import InputError, one_line
+from gyroreq.inputfiles import record as record_input
 from gyroreq.report.formats import SUFFIX_FORMATS
 
 if TYPE_CHECKING:
@@ -240,6 +241,7 @@ def check_template(template: str) -> None:
         raise InputError("template file not found", file=template, field="--template")
     try:
         path.read_text(encoding="utf-8")
+        record_input(path, "template")
     except UnicodeDecodeError as exc:
         raise InputError(f"not UTF-8 text (byte {exc.start})", file=template,
                          field="--template") from None

@@ -23,6 +23,7 @@ from typing import Any, ClassVar
 import yaml
 
 from gyroreq.errors import InputError, join_field, one_line
+from gyroreq.inputfiles import record as record_input
 
 _FLOAT_1_2 = re.compile(
     r"""^(?:[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+
@@ -145,9 +146,12 @@ def parse_value(text: str, *, option: str) -> object:
 
 
 def read_text(path: Path, *, file: str) -> str:
-    """The file's text (UTF-8), or an :class:`InputError` saying why it cannot be read."""
+    """The file's text (UTF-8), or an :class:`InputError` saying why it cannot be read (the
+    path is recorded as an input of the command: :mod:`gyroreq.inputfiles`)."""
     try:
-        return path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8")
+        record_input(path, "input")
+        return text
     except FileNotFoundError:
         raise InputError("file not found", file=file) from None
     except IsADirectoryError:
@@ -193,6 +197,7 @@ def _check_expanded_size(root: yaml.Node, *, file: str) -> None:
     :data:`MAX_INTEGER_DIGITS` digits here, before they are converted.
     """
     sizes: dict[int, int] = {}
+    open_nodes: set[int] = set()  # the nodes being sized: the path from the root (depth first)
     stack: list[tuple[yaml.Node, bool]] = [(root, False)]
     while stack:
         node, children_done = stack.pop()
@@ -200,6 +205,11 @@ def _check_expanded_size(root: yaml.Node, *, file: str) -> None:
             continue
         children = _children(node)
         if not children_done:
+            if any(id(child) in open_nodes or child is node for child in children):
+                raise InputError("a YAML alias refers to a node that contains it (a recursive "
+                                 "structure); expected a plain spec without anchors and aliases",
+                                 file=file, line=node.start_mark.line + 1)
+            open_nodes.add(id(node))
             stack.append((node, True))
             stack.extend((child, False) for child in children if id(child) not in sizes)
             continue
@@ -207,6 +217,7 @@ def _check_expanded_size(root: yaml.Node, *, file: str) -> None:
                 and len(str(node.value).lstrip("+-")) > MAX_INTEGER_DIGITS):
             raise InputError(f"integer of {len(str(node.value))} digits (expected a number of at most "
                              f"{MAX_INTEGER_DIGITS} digits)", file=file, line=node.start_mark.line + 1)
+        open_nodes.discard(id(node))
         sizes[id(node)] = 1 + sum(sizes.get(id(child), 1) for child in children)
         if sizes[id(node)] > MAX_EXPANDED_NODES:
             raise InputError(f"YAML aliases expand to more than {MAX_EXPANDED_NODES} nodes "

@@ -9,6 +9,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from gyroreq.errors import InputError
+from gyroreq.inputfiles import input_named
 
 
 def write_atomic(path: str | os.PathLike[str], text: str, *, option: str = "--output") -> None:
@@ -30,12 +31,18 @@ def write_atomic_with(path: str | os.PathLike[str], write: Callable[[str], None]
     cannot be written (no such folder, a directory, no permission) is an
     :class:`~gyroreq.errors.InputError` naming the path and ``option``.
 
-    A target that is not a regular file (a device such as ``/dev/null``, a FIFO, a
+    A target the command has read (a spec, a datasheet reached through ``candidates:`` or a
+    glob, a stored report, a template: :mod:`gyroreq.inputfiles`) is refused. A target that is
+    not a regular file (a device such as ``/dev/null``, a FIFO, a
     socket) is written straight through, never replaced; a symlink is resolved first,
     so the file it points to is replaced and the link kept. The data are fsync'ed
     before the rename.
     """
     target = Path(check_output_path(path, option=option))
+    what = input_named(target)
+    if what is not None:
+        raise InputError(f"is also a file this command read (its {what}); expected another file",
+                         file=os.fspath(path), field=option)
     if target.is_symlink():
         target = target.resolve()
     if target.exists() and not target.is_file():
