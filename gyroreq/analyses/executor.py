@@ -18,11 +18,13 @@ the numbers of the local run.
 
 from __future__ import annotations
 
+import collections
 import contextlib
+import itertools
 import logging
 import os
 from collections.abc import Callable, Iterable, Iterator, Sequence
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor
 from types import TracebackType
 from typing import Any, TypeVar
 
@@ -83,12 +85,28 @@ class LocalExecutor(Executor):
             raise ValueError(f"expected at least one worker, got {workers}")
         self.workers = int(workers)
 
+    IN_FLIGHT = 2
+    """Items submitted per worker ahead of the one consumed: memory stays bounded by the
+    workers, not by the number of items (a million chunks hold a few futures at a time)."""
+
     def map(self, fn: Callable[[T], R], items: Sequence[T]) -> Iterator[R]:
         if self.workers == 1 or len(items) <= 1:
             yield from map(fn, items)
             return
+        pending: collections.deque[Future[R]] = collections.deque()
+        source = iter(items)
         with ThreadPoolExecutor(max_workers=min(self.workers, len(items))) as pool:
-            yield from pool.map(fn, items)
+            try:
+                for item in itertools.islice(source, self.IN_FLIGHT * self.workers):
+                    pending.append(pool.submit(fn, item))
+                while pending:
+                    result = pending.popleft().result()
+                    for item in itertools.islice(source, 1):
+                        pending.append(pool.submit(fn, item))
+                    yield result
+            finally:  # stopped early (an error, Ctrl-C): what has not started never will
+                for future in pending:
+                    future.cancel()
 
 
 class DaskExecutor(Executor):
@@ -138,9 +156,17 @@ class DaskExecutor(Executor):
                                      f"({one_line(str(err)) or type(err).__name__})",
                                      self.option) from None
 
+    BATCH = 4096
+    """Items handed to the scheduler at a time (a million chunks are never all pending)."""
+
     def map(self, fn: Callable[[T], R], items: Sequence[T]) -> Iterator[R]:
         self.connect()
-        futures = self._client.map(_guarded, [fn] * len(items), list(items), pure=False)
+        for start in range(0, len(items), self.BATCH):
+            batch = [items[i] for i in range(start, min(start + self.BATCH, len(items)))]
+            yield from self._map_batch(fn, batch)
+
+    def _map_batch(self, fn: Callable[[T], R], items: list[T]) -> Iterator[R]:
+        futures = self._client.map(_guarded, [fn] * len(items), items, pure=False)
         try:
             for future in futures:
                 try:

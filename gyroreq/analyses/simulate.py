@@ -61,12 +61,13 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from functools import cached_property
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, overload
 
 import numpy as np
 
 from gyroreq.analyses import confidence
 from gyroreq.analyses.executor import Executor, LocalExecutor, default_workers
+from gyroreq.analyses.resources import check_monte_carlo
 from gyroreq.model import ModelOptions, OperatingPoint, alignment, estimator, strict
 from gyroreq.model.dwells import demodulation
 from gyroreq.model.operating_point import (
@@ -1180,6 +1181,40 @@ class ChunkTask:
     terms: tuple[str, ...] = ()
 
 
+@dataclass(frozen=True)
+class ChunkTasks(Sequence[ChunkTask]):
+    """The chunks of ``runs`` runs, ``per_chunk`` at a time, made when asked for (a sequence:
+    a hundred million runs are millions of chunks, never all held at once)."""
+
+    op: OperatingPoint
+    levels: ErrorLevels
+    seed: int
+    runs: int
+    per_chunk: int
+    rate_hz: float
+    options: ModelOptions
+    terms: tuple[str, ...] = ()
+
+    def __len__(self) -> int:
+        return -(-self.runs // self.per_chunk)
+
+    @overload
+    def __getitem__(self, index: int) -> ChunkTask: ...
+    @overload
+    def __getitem__(self, index: slice) -> list[ChunkTask]: ...
+
+    def __getitem__(self, index: int | slice) -> ChunkTask | list[ChunkTask]:
+        if isinstance(index, slice):
+            return [self[i] for i in range(*index.indices(len(self)))]
+        if index < 0:
+            index += len(self)
+        if not 0 <= index < len(self):
+            raise IndexError(index)
+        start = index * self.per_chunk
+        return ChunkTask(self.op, self.levels, self.seed, start, min(start + self.per_chunk, self.runs),
+                         self.rate_hz, self.options, self.terms)
+
+
 def simulate_chunk(task: ChunkTask) -> np.ndarray:
     """Azimuth errors (rad) of the task's runs: all terms, then each of ``task.terms`` alone.
 
@@ -1283,8 +1318,7 @@ def _monte_carlo(op: OperatingPoint, levels: ErrorLevels, runs: int, seed: int, 
                 if op.procedure.indexed else None)
     grid = schedule.grid if schedule else TimeGrid.for_duration(op.alignment_time, rate_hz)
     per_chunk = max(1, min(runs, chunk_bytes // (8 * (grid.samples + 1))))
-    tasks = [ChunkTask(op, levels, seed, a, min(a + per_chunk, runs), float(rate_hz), options, terms)
-             for a in range(0, runs, per_chunk)]
+    tasks = ChunkTasks(op, levels, seed, runs, per_chunk, float(rate_hz), options, terms)
     executor = executor or LocalExecutor(workers or default_workers())
     total = progress_total if progress_total is not None else runs
     results = np.empty((1 + len(terms), runs))
@@ -1573,6 +1607,9 @@ def simulate_spec(spec: Spec, runs: int, seed: int, rate_hz: float | None = None
         else:
             grid = TimeGrid.for_duration(op.alignment_time, rate_hz)
             samples, duration, dwell = grid.samples, grid.duration, None
+        if executor is None or isinstance(executor, LocalExecutor):  # a cluster has its own memory
+            check_monte_carlo(int(runs), samples, 1 + (N_TERMS if per_term else 0),
+                              workers or default_workers(), CHUNK_BYTES)
     except SimulationInputError as err:
         field = err.field if "." in err.field else f"--{err.field}"  # a spec field or an option
         raise InputError(str(err), file=spec.file, field=field,

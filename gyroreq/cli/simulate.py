@@ -21,6 +21,7 @@ from gyroreq.cli.common import (
 from gyroreq.errors import InputError
 
 if TYPE_CHECKING:
+    from gyroreq.analyses.noise_study import NoiseStudyConfig
     from gyroreq.inputs.spec import Spec
 
 FORMATS = ("md", "html", "tex", "csv", "json")
@@ -120,6 +121,8 @@ def run(args: argparse.Namespace) -> int:
     _check_plot(args.plot)
     check_dpi(args.dpi)
     spec = load_spec_and_warn(args.spec, args.overrides)
+    if args.noise_study:  # refused before the Monte Carlo, not after it
+        _check_noise_study(spec, args)
     show = not args.no_progress and sys.stderr.isatty()
     progress = ProgressBar(sys.stderr, "simulate") if show else None
     with executor_for(args.scheduler, args.dask, args.workers,
@@ -145,20 +148,16 @@ def run(args: argparse.Namespace) -> int:
     return 1 if sim.requirement_met is False else 0  # not met or undecided
 
 
-def _noise_study(spec: Spec, args: argparse.Namespace) -> dict[str, Any]:
-    """Run the noise study at the spec's operating point; its target is the requirement."""
+def _noise_config(spec: Spec, args: argparse.Namespace) -> NoiseStudyConfig:
+    """The noise study's settings for this spec and these options (one dwell only)."""
     from dataclasses import replace
 
-    from gyroreq.analyses.noise_study import NoiseStudyConfig, run_noise_study
-    from gyroreq.analyses.simulate import SimulationInputError, spec_levels
-    from gyroreq.report.simulation import noise_study_document
-    from gyroreq.terms import term_index
+    from gyroreq.analyses.noise_study import NoiseStudyConfig
 
     if spec.op.procedure.indexed:
         raise InputError("--noise-study models the gyro read-out of one dwell: expected a "
                          "one-position spec (alignment.positions: 1)", file=args.spec,
                          field="alignment.positions", line=spec.lines.get("alignment.positions"))
-    levels, _ = spec_levels(spec)
     config = NoiseStudyConfig()
     if args.rate is not None:
         config = replace(config, rate_hz=args.rate)
@@ -166,6 +165,28 @@ def _noise_study(spec: Spec, args: argparse.Namespace) -> dict[str, Any]:
         config = replace(config, realisations=args.noise_records)
     if spec.requirement is not None:
         config = replace(config, target=spec.requirement.azimuth)
+    return config
+
+
+def _check_noise_study(spec: Spec, args: argparse.Namespace) -> None:
+    """A noise study too large for this machine's memory is refused before any work."""
+    from gyroreq.analyses.noise_study import METHODS
+    from gyroreq.analyses.resources import check_noise_study
+
+    config = _noise_config(spec, args)
+    check_noise_study(config.realisations, int(config.duration * config.output_rate_hz) + 1,
+                      int(config.duration * config.rate_hz) + 1, config.chunk, len(METHODS))
+
+
+def _noise_study(spec: Spec, args: argparse.Namespace) -> dict[str, Any]:
+    """Run the noise study at the spec's operating point; its target is the requirement."""
+    from gyroreq.analyses.noise_study import run_noise_study
+    from gyroreq.analyses.simulate import SimulationInputError, spec_levels
+    from gyroreq.report.simulation import noise_study_document
+    from gyroreq.terms import term_index
+
+    config = _noise_config(spec, args)
+    levels, _ = spec_levels(spec)
     pulse = float(levels.scale[term_index("gyro.quantization")])
     walk = float(levels.scale[term_index("gyro.random_walk")])
     drift = float(levels.one_sigma[term_index("gyro.in_run_bias")])
