@@ -47,7 +47,7 @@ def allocation_document(document: dict[str, Any], inverse: InverseResult) -> dic
             "single_term_tolerance_si": _finite(t.single_term_tolerance_si),
             "single_term_tolerance": t.single_term_tolerance,
             "binding": t.binding,
-            "shadow_price": t.shadow_price,
+            "shadow_price": _finite(t.shadow_price),  # weights near 1e308: beyond floats
         })
     alloc = inverse.allocation
     totals = []
@@ -58,14 +58,14 @@ def allocation_document(document: dict[str, Any], inverse: InverseResult) -> dic
             "alignment_time_s": scn.op.alignment_time,
             "total_arcmin": float(alloc.totals[k]) / ARCMIN,
             "binding": bool(alloc.binding_scenarios[k]),
-            "shadow_price": float(alloc.scenario_shadow_price[k]),
+            "shadow_price": _finite(float(alloc.scenario_shadow_price[k])),
         })
     doc["allocation"] = {
         "method": alloc.method,
         "status": alloc.status,
         "objective": alloc.objective,
         "total_arcmin": totals,
-        "budget_shadow_price": alloc.budget_shadow_price,
+        "budget_shadow_price": _finite(alloc.budget_shadow_price),
         "margin": inverse.section.margin,
         "target_arcmin": alloc.target / ARCMIN,
     }

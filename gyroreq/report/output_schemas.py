@@ -304,7 +304,8 @@ def _report_term() -> Schema:
         "binding": _enum(["min", "max", "fixed"], "the allocation bound that binds the term",
                          null=True),
         "shadow_price": _number("gain of the objective per relative relaxation of the binding "
-                                "bound (0: none binds)"),
+                                "bound (0: none binds; null: beyond the float range, weights "
+                                "near 1e308)", null=True),
         "published": _or_null(_object({
             "text": _string("the published value as written"),
             "unit": _unit("the published value"),
@@ -383,10 +384,11 @@ def _report_schema() -> Schema:
                 "alignment_time_s": _number("its alignment time (s)"),
                 "total_arcmin": _arcmin("the total at the tolerances"),
                 "binding": _boolean("whether this scenario binds"),
-                "shadow_price": _number("the scenario's relative shadow price"),
+                "shadow_price": _number("the scenario's relative shadow price (null: beyond the "
+                                        "float range)", null=True),
             }), "one entry per scenario"),
             "budget_shadow_price": _number("gain of the objective per relative relaxation of "
-                                           "the target"),
+                                           "the target (null: beyond the float range)", null=True),
             "margin": _number("the reserve held back, a fraction of the target"),
             "target_arcmin": _arcmin("the target the tolerances meet"),
         }, description="the balanced allocation (with a requirement)"),
