@@ -13,9 +13,18 @@ import math
 import numpy as np
 import pytest
 
-from gyroreq.model import ModelDomainError, ModelOptions, OperatingPoint, sensitivities, strict
+from gyroreq.model import (
+    ModelDomainError,
+    ModelOptions,
+    OperatingPoint,
+    sensitivities,
+    sensitivities_over_latitude,
+    sensitivities_over_time,
+    strict,
+)
 from gyroreq.model import alignment as alg
 from gyroreq.model.operating_point import IN_RUN_WEIGHTS
+from gyroreq.model.procedure import named_procedure
 from gyroreq.terms import TERM_IDS
 
 X, Y, Z = 0, 1, 2
@@ -249,3 +258,92 @@ def test_single_axis_north_south_is_a_domain_error():
     for form in ("strict", "paper"):
         with pytest.raises(ModelDomainError):
             sensitivities(op, ModelOptions(form=form))
+
+
+# --- many alignment times (and latitudes) in one batch ----------------------------------
+
+BATCH_CASES = {
+    "atan2, worst heading (heading grid)": (OP, ModelOptions()),
+    "atan2, given heading": (OP.with_(heading=math.radians(30)), ModelOptions()),
+    "arcsin-arccos, worst heading": (OP, ModelOptions(algorithm="arcsin-arccos")),
+    "rss axes, sigma pulses, random-walk in-run law": (
+        OP, ModelOptions(axes="rss", quantization="sigma", in_run="random_walk")),
+    "4 positions, 20 s per turn": (OP.with_(procedure=named_procedure("4", index_time=20.0)),
+                                   ModelOptions()),
+    "2-symmetric, 10 s per turn, in-run step": (
+        OP.with_(procedure=named_procedure("2-symmetric", index_time=10.0)),
+        ModelOptions(in_run="step", axes="rss")),
+    "single-axis, given heading": (
+        OP.with_(configuration="single-axis", heading=math.radians(30)), ModelOptions()),
+    "single-axis, 2 positions": (
+        OP.with_(configuration="single-axis", heading=math.radians(60),
+                 procedure=named_procedure("2", index_time=15.0)), ModelOptions()),
+    "single-axis, 4 positions, worst heading (heading grid, central differences)": (
+        OP.with_(configuration="single-axis", procedure=named_procedure("4", index_time=5.0)),
+        ModelOptions(in_run="random_walk")),
+}
+
+
+@pytest.mark.parametrize("name", list(BATCH_CASES))
+def test_sensitivities_over_time_equal_one_time_at_a_time(name):
+    op, options = BATCH_CASES[name]
+    turning = op.procedure.turns * op.procedure.index_time
+    times = np.geomspace(1.05 * turning + 30.0, 3000.0, 13)
+    batch = sensitivities_over_time(op, options, times)
+    assert batch.shape == (len(times), len(TERM_IDS))
+    for t, row in zip(times, batch, strict=True):
+        np.testing.assert_allclose(row, sensitivities(op.with_(alignment_time=float(t)), options),
+                                   rtol=1e-12, atol=0)
+
+
+def test_sensitivities_over_time_refine_each_group_of_times_apart():
+    # With turns of 60 s the dwells' weights change with T, and with them the headings of the
+    # maxima: the times fall into several groups, each refined around its own headings.
+    op = OP.with_(procedure=named_procedure("4", index_time=60.0))
+    options = ModelOptions(in_run="random_walk")
+    times = np.geomspace(400.0, 20000.0, 15)
+    keys = strict._worst_over_time(op, options, times)[1]
+    assert len({first for first, _ in keys}) > 1 and len(set(keys)) > 2
+    np.testing.assert_allclose(
+        strict.sensitivities_over_time(op, options, times),
+        [sensitivities(op.with_(alignment_time=float(t)), options) for t in times], rtol=1e-12)
+
+
+def test_one_time_in_a_batch_is_the_same_number():
+    op, options = BATCH_CASES["4 positions, 20 s per turn"]
+    assert np.array_equal(strict.sensitivities_over_time(op, options, [400.0])[0],
+                          strict.sensitivities(op.with_(alignment_time=400.0), options))
+
+
+def test_paper_form_over_time_falls_back_to_one_by_one():
+    options = ModelOptions(form="paper", quantization="paper", in_run_weight=0.5)
+    times = [60.0, 360.0, 3600.0]
+    np.testing.assert_array_equal(
+        sensitivities_over_time(OP.with_(heading=0.0), options, times),
+        [sensitivities(OP.with_(heading=0.0, alignment_time=t), options) for t in times])
+    assert sensitivities_over_time(OP, options, []).shape == (0, len(TERM_IDS))
+
+
+@pytest.mark.parametrize("name", list(BATCH_CASES))
+def test_sensitivities_over_latitude_equal_one_latitude_at_a_time(name):
+    op, options = BATCH_CASES[name]
+    latitudes = np.radians([0.0, 10.0, 23.5, 45.0, 57.0, 71.0, 80.0, -35.0])
+    batch = sensitivities_over_latitude(op, options, latitudes)
+    assert batch.shape == (len(latitudes), len(TERM_IDS))
+    for phi, row in zip(latitudes, batch, strict=True):
+        np.testing.assert_allclose(row, sensitivities(op.with_(latitude=float(phi)), options),
+                                   rtol=1e-12, atol=0)
+
+
+def test_latitude_basis_reproduces_the_dwell_coefficients():
+    # A/W + B + C·V/W is each coefficient at any latitude (the linearisation is of that form).
+    options = ModelOptions()
+    basis = strict.latitude_basis(OP, options, "atan2")
+    op = strict._timeless(OP.with_(latitude=math.radians(66.0)))
+    lin = strict._linearized(op, "atan2", None).lin
+    w, v = op.horizontal_earth_rate, op.vertical_earth_rate
+    for tid in TERM_IDS:
+        a, b, c = basis[tid]
+        direct = strict.dwell_coefficients(lin, op, options, tid)
+        np.testing.assert_allclose(a / w + b + c * (v / w), direct, rtol=1e-12,
+                                   atol=1e-13 * np.abs(direct).max())

@@ -1,7 +1,9 @@
 """ΔA as a function of alignment time and of latitude, for the report's plots.
 
 A use case over the model: at each grid point the sensitivities are re-evaluated
-(``op.with_(...)``) and multiplied by the same sensor values. No plotting here.
+(``op.with_(...)``) and multiplied by the same sensor values; against the alignment time and
+the latitude all points in one batch (:func:`gyroreq.model.sensitivities_over_time`,
+:func:`gyroreq.model.sensitivities_over_latitude`: the same values). No plotting here.
 """
 
 from __future__ import annotations
@@ -10,7 +12,14 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from gyroreq.model import ModelDomainError, ModelOptions, OperatingPoint, sensitivities
+from gyroreq.model import (
+    ModelDomainError,
+    ModelOptions,
+    OperatingPoint,
+    sensitivities,
+    sensitivities_over_latitude,
+    sensitivities_over_time,
+)
 from gyroreq.model.combination import combine_rss, contributions
 from gyroreq.model.procedure import named_procedure
 from gyroreq.numbers import ARCMIN
@@ -60,9 +69,32 @@ def errors_along(op: OperatingPoint, options: ModelOptions, values_si: np.ndarra
     return np.array(rows)
 
 
+BATCHES = {"alignment_time": sensitivities_over_time, "latitude": sensitivities_over_latitude}
+"""The operating-point attributes evaluated in one batch."""
+
+
+def errors_over(op: OperatingPoint, options: ModelOptions, values_si: np.ndarray, attribute: str,
+                grid_si: np.ndarray) -> np.ndarray:
+    """:func:`errors_along` an attribute of :data:`BATCHES`, all values in one batch (the same
+    values, to ~1e-15).
+
+    Raises :class:`GridPointError` naming the first value when the model cannot be evaluated
+    (its domain depends on neither the time nor the latitude, so the first fails if any does).
+    """
+    grid = np.asarray(grid_si, dtype=float)
+    try:
+        sens = BATCHES[attribute](op, options, grid)
+    except ModelDomainError as err:
+        raise GridPointError(float(grid[0]), err) from None
+    return contributions(sens, values_si)
+
+
 def _curve(op: OperatingPoint, options: ModelOptions, values_si: np.ndarray, attribute: str,
            grid_si: np.ndarray, x: np.ndarray, x_unit: str) -> Curve:
-    errors = errors_along(op, options, values_si, attribute, grid_si) / ARCMIN
+    if attribute in BATCHES:
+        errors = errors_over(op, options, values_si, attribute, grid_si) / ARCMIN
+    else:
+        errors = errors_along(op, options, values_si, attribute, grid_si) / ARCMIN
     return Curve(x=x, x_unit=x_unit,
                  terms={tid: errors[:, i] for i, tid in enumerate(TERM_IDS)},
                  total_rss=np.asarray(combine_rss(errors, axis=1)))
@@ -116,7 +148,7 @@ def procedure_curves(op: OperatingPoint, options: ModelOptions, values_si: np.nd
                 continue
         t = procedure.positions * dwells + procedure.turns * procedure.index_time
         variant = op.with_(procedure=procedure)
-        errors = errors_along(variant, options, values_si, "alignment_time", t) / ARCMIN
+        errors = errors_over(variant, options, values_si, "alignment_time", t) / ARCMIN
         totals[name] = np.asarray(combine_rss(errors, axis=1)).tolist()
         times[name] = t.tolist()
     return {"x": dwells.tolist(), "x_unit": "s", "totals_rss_arcmin": totals,

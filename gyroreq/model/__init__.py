@@ -16,9 +16,12 @@ from gyroreq.model.operating_point import (
 )
 
 if TYPE_CHECKING:
+    from collections.abc import Sequence
+
     import numpy as np
 
-__all__ = ["ModelDomainError", "ModelOptions", "OperatingPoint", "estimator", "sensitivities"]
+__all__ = ["ModelDomainError", "ModelOptions", "OperatingPoint", "estimator", "sensitivities",
+           "sensitivities_over_latitude", "sensitivities_over_time"]
 
 
 def sensitivities(op: OperatingPoint, options: ModelOptions) -> np.ndarray:
@@ -28,6 +31,47 @@ def sensitivities(op: OperatingPoint, options: ModelOptions) -> np.ndarray:
     returned each time.
     """
     return _sensitivities(op, options).copy()
+
+
+def sensitivities_over_time(op: OperatingPoint, options: ModelOptions,
+                            times: Sequence[float] | np.ndarray) -> np.ndarray:
+    """The sensitivities at each total alignment time of ``times``: (len(times), terms).
+
+    Row t equals :func:`sensitivities` at ``op.with_(alignment_time=times[t])``. ``strict``
+    evaluates all times in one batch (the linearisation does not depend on T, only the time
+    laws do: :func:`gyroreq.model.strict.sensitivities_over_time`); ``paper`` evaluates them
+    one by one.
+    """
+    if options.form == "paper":
+        return _one_by_one(op, options, "alignment_time", times)
+    from gyroreq.model import strict
+
+    return strict.sensitivities_over_time(op, options, times)
+
+
+def sensitivities_over_latitude(op: OperatingPoint, options: ModelOptions,
+                                latitudes: Sequence[float] | np.ndarray) -> np.ndarray:
+    """The sensitivities at each latitude (rad) of ``latitudes``: (len(latitudes), terms).
+
+    Row j equals :func:`sensitivities` at ``op.with_(latitude=latitudes[j])`` (``strict``:
+    to ~1e-15, all latitudes together, :func:`gyroreq.model.strict.sensitivities_over_latitude`;
+    ``paper``: one by one).
+    """
+    if options.form == "paper":
+        return _one_by_one(op, options, "latitude", latitudes)
+    from gyroreq.model import strict
+
+    return strict.sensitivities_over_latitude(op, options, latitudes)
+
+
+def _one_by_one(op: OperatingPoint, options: ModelOptions, attribute: str,
+                values: Sequence[float] | np.ndarray) -> np.ndarray:
+    import numpy as np
+
+    from gyroreq.terms import TERM_IDS
+
+    rows = [sensitivities(op.with_(**{attribute: float(v)}), options) for v in values]
+    return np.array(rows).reshape(len(rows), len(TERM_IDS))
 
 
 @lru_cache(maxsize=4096)

@@ -18,7 +18,8 @@ is the worst case over the pitch/roll sign cases (±θ, ±θ) and, when the head
 (:data:`gyroreq.terms.Term.nature`): Σ|c_k| (``axes: worst``) or √Σc_k²
 (``axes: rss``) for systematic errors, √Σc_k² for noise, the ``quantization`` rule
 for pulse values. The same perturbations give the exact (non-linearised) errors of
-:mod:`gyroreq.model.validity`.
+:mod:`gyroreq.model.validity`. Many alignment times, or many latitudes, are evaluated in one
+batch with the same figures (:func:`sensitivities_over_time`, :func:`sensitivities_over_latitude`).
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field, replace
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -116,9 +117,9 @@ class Linearization:
         d = self.demodulation[p]
         return np.concatenate([self.gyro_gradient @ d, self.accel_gradient @ d], axis=-1)
 
-    @property
+    @cached_property
     def gradient(self) -> np.ndarray:
-        """(cases, 6): the gyro gradient then the accelerometer gradient."""
+        """(cases, 6): the gyro gradient then the accelerometer gradient (formed once)."""
         return np.concatenate([self.gyro_gradient, self.accel_gradient], axis=-1)
 
     @property
@@ -139,12 +140,7 @@ def cases(op: OperatingPoint, algorithm: Algorithm = "arcsin-arccos",
     if op.configuration == "single-axis" and op.heading is not None and not indexed_full(op):
         check_single_axis_heading(op.heading)
     if headings is None:
-        if op.heading is not None:
-            headings = [op.heading]
-        elif heading_grid(op, algorithm):
-            headings = list(np.arange(0.0, 2 * math.pi, HEADING_GRID_STEP))
-        else:
-            headings = [q, -q, 3 * q, -3 * q]
+        headings = case_headings(op, algorithm)
     tilt = op.max_tilt
     for heading in headings:
         branches: list[alignment.Branch | None] = [None]
@@ -158,6 +154,17 @@ def cases(op: OperatingPoint, algorithm: Algorithm = "arcsin-arccos",
             for pitch in (tilt, -tilt):
                 for roll in (tilt, -tilt):
                     yield Case(float(heading), pitch, roll, branch)
+
+
+def case_headings(op: OperatingPoint, algorithm: Algorithm) -> list[float]:
+    """The headings of :func:`cases` when none are given: the given heading; at the worst
+    heading a 1° grid (:func:`heading_grid`) or A ∈ {±45°, ±135°}."""
+    q = math.pi / 4
+    if op.heading is not None:
+        return [op.heading]
+    if heading_grid(op, algorithm):
+        return list(np.arange(0.0, 2 * math.pi, HEADING_GRID_STEP))
+    return [q, -q, 3 * q, -3 * q]
 
 
 def indexed_full(op: OperatingPoint) -> bool:
@@ -198,11 +205,61 @@ def linearize(op: OperatingPoint, cases: Sequence[Case],
     sin e = −f_y/g, so δA_y = −δω_y/(W cos e sin A_y) − (V/W + cos A_y tan e)·δe/sin A_y
     with δe = −δf_y/(g cos e).
     """
-    heading = np.array([c.heading for c in cases])
-    p = np.array([c.pitch for c in cases])
-    r = np.array([c.roll for c in cases])
+    return _linearize_arrays(op, CaseArrays.of(cases), algorithm)
+
+
+@dataclass(frozen=True)
+class CaseArrays:
+    """Cases as arrays (one entry per case, same order): heading, pitch, roll (rad) and
+    whether the arcsin-arccos estimator takes the arcsin branch there."""
+
+    heading: np.ndarray
+    pitch: np.ndarray
+    roll: np.ndarray
+    use_asin: np.ndarray
+
+    @classmethod
+    def of(cls, cases: Sequence[Case]) -> CaseArrays:
+        return cls(np.array([c.heading for c in cases]), np.array([c.pitch for c in cases]),
+                   np.array([c.roll for c in cases]),
+                   np.array([(c.branch or _natural_branch(c.heading)) == "asin" for c in cases],
+                            dtype=bool))
+
+    @classmethod
+    def concatenate(cls, parts: Sequence[CaseArrays]) -> CaseArrays:
+        if len(parts) == 1:
+            return parts[0]
+        return cls(*(np.concatenate([getattr(a, name) for a in parts])
+                     for name in ("heading", "pitch", "roll", "use_asin")))
+
+
+def _linearize_arrays(op: OperatingPoint, arrays: CaseArrays, algorithm: Algorithm) -> Linearization:
+    """:func:`linearize` on the cases given as arrays."""
+    heading, p, r = arrays.heading, arrays.pitch, arrays.roll
     rate, force = alignment.true_measurements(op.latitude, heading, p, r, op.gravity, op.earth_rate)
-    lin = _linearize_case_frame(op, heading, p, r, rate, force, cases, algorithm)
+    lin = _linearize_case_frame(op, heading, p, r, rate, force, arrays.use_asin, algorithm)
+    if not op.procedure.indexed:
+        return lin
+    return replace(lin, procedure=op.procedure,
+                   demodulation=demodulation(op.procedure, op.configuration))
+
+
+def _linearize_stack(ops: Sequence[OperatingPoint], arrays: Sequence[CaseArrays],
+                     algorithm: Algorithm) -> Linearization:
+    """One linearisation of the cases ``arrays[j]`` at ``ops[j]`` each, stacked in that order:
+    operating points that differ in their latitude only (the truths and W, V per case); each
+    case's figures are those of :func:`_linearize_arrays` at its own operating point."""
+    op = ops[0]
+    truths = [alignment.true_measurements(o.latitude, a.heading, a.pitch, a.roll, o.gravity,
+                                          o.earth_rate) for o, a in zip(ops, arrays, strict=True)]
+    counts = [len(a.heading) for a in arrays]
+    earth = (np.repeat([o.horizontal_earth_rate for o in ops], counts),
+             np.repeat([o.vertical_earth_rate for o in ops], counts))
+    stacked = CaseArrays.concatenate(arrays)
+    lin = _linearize_case_frame(op, stacked.heading, stacked.pitch, stacked.roll,
+                                np.concatenate([t[0] for t in truths]),
+                                np.concatenate([t[1] for t in truths]), stacked.use_asin,
+                                algorithm, earth)
     if not op.procedure.indexed:
         return lin
     return replace(lin, procedure=op.procedure,
@@ -210,16 +267,21 @@ def linearize(op: OperatingPoint, cases: Sequence[Case],
 
 
 def _linearize_case_frame(op: OperatingPoint, heading: np.ndarray, p: np.ndarray, r: np.ndarray,
-                          rate: np.ndarray, force: np.ndarray, cases: Sequence[Case],
-                          algorithm: Algorithm) -> Linearization:
-    """The gradients with respect to the case-frame (demodulated) mean outputs."""
+                          rate: np.ndarray, force: np.ndarray, use_asin: np.ndarray,
+                          algorithm: Algorithm, earth: tuple[np.ndarray, np.ndarray] | None = None,
+                          ) -> Linearization:
+    """The gradients with respect to the case-frame (demodulated) mean outputs; ``earth``: the
+    horizontal and vertical Earth rates W, V of each case (default: ``op``'s, at every case)."""
     if indexed_full(op):
         return _linearize_single_axis_indexed(op, rate, force)
+    w_h: float | np.ndarray
+    v: float | np.ndarray
+    w_h, v = (op.horizontal_earth_rate, op.vertical_earth_rate) if earth is None else earth
     if op.configuration == "single-axis":
-        return _linearize_single_axis(op, heading, p, r, rate, force)
-    w_h, g = op.horizontal_earth_rate, op.gravity
+        return _linearize_single_axis(op, heading, p, r, rate, force, w_h, v)
+    g = op.gravity
     zero = np.zeros_like(p)
-    leveling = alignment.rot_y(p) @ alignment.rot_x(r)
+    leveling, d_leveling_d_pitch, d_leveling_d_roll = _tilt_matrices(p, r)
     if algorithm == "atan2":
         fx, fy, fz = force[:, X], force[:, Y], force[:, Z]
         h2 = fy**2 + fz**2
@@ -232,13 +294,12 @@ def _linearize_case_frame(op: OperatingPoint, heading: np.ndarray, p: np.ndarray
         d_pitch = np.stack([1.0 / (g * np.cos(p)), zero, zero], -1)
         d_roll = (np.stack([zero, -1.0 / (g * np.cos(p)), zero], -1)
                   + (np.sin(r) * np.tan(p))[:, None] * d_pitch) / np.cos(r)[:, None]
-        use_asin = np.array([(c.branch or _natural_branch(c.heading)) == "asin" for c in cases])
         with np.errstate(divide="ignore"):
             d_azimuth = np.where(use_asin[:, None],
                                  np.stack([zero, -1.0 / (w_h * np.cos(heading)), zero], -1),
                                  np.stack([-1.0 / (w_h * np.sin(heading)), zero, zero], -1))
-    d_level_d_pitch = np.einsum("cij,cj->ci", _d_rot_y(p) @ alignment.rot_x(r), rate)
-    d_level_d_roll = np.einsum("cij,cj->ci", alignment.rot_y(p) @ _d_rot_x(r), rate)
+    d_level_d_pitch = np.einsum("cij,cj->ci", d_leveling_d_pitch, rate)
+    d_level_d_roll = np.einsum("cij,cj->ci", d_leveling_d_roll, rate)
     gyro_gradient = np.einsum("ci,cij->cj", d_azimuth, leveling)
     accel_gradient = (np.sum(d_azimuth * d_level_d_pitch, -1)[:, None] * d_pitch
                       + np.sum(d_azimuth * d_level_d_roll, -1)[:, None] * d_roll)
@@ -247,8 +308,9 @@ def _linearize_case_frame(op: OperatingPoint, heading: np.ndarray, p: np.ndarray
 
 
 def _linearize_single_axis(op: OperatingPoint, heading: np.ndarray, pitch: np.ndarray,
-                           roll: np.ndarray, rate: np.ndarray, force: np.ndarray) -> Linearization:
-    g, w_h, v = op.gravity, op.horizontal_earth_rate, op.vertical_earth_rate
+                           roll: np.ndarray, rate: np.ndarray, force: np.ndarray,
+                           w_h: float | np.ndarray, v: float | np.ndarray) -> Linearization:
+    g = op.gravity
     sin_e = -force[:, Y] / g
     cos_e = np.sqrt(1.0 - sin_e**2)
     azimuth = alignment.sensing_axis_azimuth(heading, pitch, roll)
@@ -290,6 +352,20 @@ def _linearize_single_axis_indexed(op: OperatingPoint, rate: np.ndarray,
         gradients.append(grad)
     return Linearization(gradients[0], gradients[1], rate, force, (Y,),
                          GYRO_SKEWS_SINGLE_AXIS, ACCEL_SKEWS_SINGLE_AXIS, "arcsin-arccos")
+
+
+def _tilt_matrices(pitch: np.ndarray, roll: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """L = R_y(θ)R_x(γ), (∂R_y/∂θ)R_x and R_y(∂R_x/∂γ) at each case (c, 3, 3), each formed
+    once per distinct (θ, γ): the cases share a few tilts."""
+    pitches, pitch_index = np.unique(pitch, return_inverse=True)
+    rolls, roll_index = np.unique(roll, return_inverse=True)
+    if len(pitches) * len(rolls) < len(pitch):
+        inverse = pitch_index.reshape(-1) * len(rolls) + roll_index.reshape(-1)
+        pitch, roll = np.repeat(pitches, len(rolls)), np.tile(rolls, len(pitches))
+    else:
+        inverse = np.arange(len(pitch))
+    rx, ry = alignment.rot_x(roll), alignment.rot_y(pitch)
+    return (ry @ rx)[inverse], (_d_rot_y(pitch) @ rx)[inverse], (ry @ _d_rot_x(roll))[inverse]
 
 
 def _d_rot_x(angle: np.ndarray) -> np.ndarray:
@@ -408,13 +484,10 @@ def gyro_random_walk(lin: Linearization, op: OperatingPoint, options: ModelOptio
 
 def gyro_g_sensitivity(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
     """g-dependent bias k_ij (rad/s per m/s²): δω̃_i = k_ij·f_b,j, all nine (i, j), each at the value."""
-    rows = []
-    for i in lin.axes:
-        for j in (X, Y, Z):
-            row = np.zeros((lin.cases, 6))
-            row[:, i] = lin.force[:, j]
-            rows.append(row)
-    return np.stack(rows, axis=1)
+    out = np.zeros((lin.cases, 3 * len(lin.axes), 6))
+    for n, (i, j) in enumerate((i, j) for i in lin.axes for j in (X, Y, Z)):
+        out[:, n, i] = lin.force[:, j]
+    return out
 
 
 def gyro_rate_random_walk(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
@@ -532,9 +605,10 @@ def dwell_coefficients(lin: Linearization, op: OperatingPoint, options: ModelOpt
     if cached is not None:
         return cached
     function = TERM_FUNCTIONS[term_id]
-    out = np.stack([np.einsum("ckm,cm->ck", function(lin.at_position(p), op, options),
-                              lin.dwell_gradient(p))
-                    for p in range(len(lin.procedure.angles))], axis=-1)
+    dwells = [np.einsum("ckm,cm->ck", function(lin.at_position(p), op, options),
+                        lin.dwell_gradient(p))
+              for p in range(len(lin.procedure.angles))]
+    out = dwells[0][..., None] if len(dwells) == 1 else np.stack(dwells, axis=-1)
     lin.spatial[term_id] = out
     return out
 
@@ -549,30 +623,378 @@ def coefficients(lin: Linearization, op: OperatingPoint, options: ModelOptions,
     term = TERM_BY_ID[term_id]
     factors = time_factors(op.procedure, op.alignment_time, term.time, options.in_run,
                            options.in_run_weight)                                   # (P, r)
-    spatial = dwell_coefficients(lin, op, options, term_id)                         # (c, k, P)
-    c = np.einsum("ckp,pr->ckr", spatial, factors)
-    if op.procedure.indexed:  # what cancels, cancels exactly (not to 1e-16 of rounding)
-        scale = np.einsum("ckp,pr->ckr", np.abs(spatial), np.abs(factors))
+    return _weighted(dwell_coefficients(lin, op, options, term_id), factors[None],
+                     op.procedure.indexed, term_id, options)[0]
+
+
+def time_factors_over_time(procedure: Procedure, times: np.ndarray, law: str,
+                           options: ModelOptions) -> np.ndarray:
+    """(T, P, r): the time law's L (:func:`~gyroreq.model.dwells.time_factors`) at each total
+    alignment time of ``times`` (docs/model.md, "Multi-position alignment", time laws).
+
+    A law that does not depend on T (``constant``, ``stop``, ``turn``, the in-run ``step``
+    law or an explicit ``in_run_weight``) is formed once and repeated.
+    """
+    def at(t: float) -> np.ndarray:
+        return time_factors(procedure, t, law, options.in_run, options.in_run_weight)
+
+    timeless = law in ("constant", "stop", "turn") or (
+        law == "in_run" and (options.in_run_weight is not None or options.in_run == "step"))
+    if timeless or len(times) == 0:
+        one = at(float(times[0]) if len(times) else 1.0)
+        return np.broadcast_to(one, (len(times), *one.shape))
+    return np.stack([at(float(t)) for t in times])
+
+
+def _weighted(spatial: np.ndarray, factors: np.ndarray, indexed: bool, term_id: str,
+              options: ModelOptions) -> np.ndarray:
+    """c_k at each alignment time: (T, cases, components) from the dwell coefficients
+    (cases, components, P) and the time law's factors (T, P, r) of a procedure (``indexed``:
+    with turns).
+
+    c_kr(T) = Σ_p L_pr(T)·(G·D_p)·P_k(p); a sum below :data:`CANCELLED` of the sum of its
+    dwells' magnitudes is an exact cancellation; the r independent factors combine as
+    √Σ_r c_kr² (Σ_r |c_kr| for pulse counts under a worst-sign rule). Assumes the dwell
+    coefficients do not depend on T (docs/model.md, "Multi-position alignment").
+
+    One dwell and one factor: a product. Several dwells: at one time an einsum, at many one
+    matrix product per time (the same sums, added in another order: equal to ~1e-15).
+    """
+    if factors.shape[1:] == (1, 1) and spatial.shape[-1] == 1:
+        c = (spatial[None, :, :, 0] * factors[:, 0, 0][:, None, None])[..., None]
+    else:
+        c = _dwell_sum(spatial, factors)
+    if indexed:  # what cancels, cancels exactly (not to 1e-16 of rounding)
+        scale = _dwell_sum(np.abs(spatial), np.abs(factors))
         c = np.where(np.abs(c) <= CANCELLED * scale, 0.0, c)
-    if c.shape[2] == 1:
-        return c[:, :, 0]
+    if c.shape[-1] == 1:
+        return c[..., 0]
+    term = TERM_BY_ID[term_id]
     if term.time == "pulse" and _rule(term.nature, options)[0] == "sum":
         return np.sum(np.abs(c), -1)
     return np.sqrt(np.sum(c**2, -1))
 
 
+def _dwell_sum(spatial: np.ndarray, factors: np.ndarray) -> np.ndarray:
+    """Σ_p spatial_ckp·factors_tpr: (T, cases, components, r)."""
+    if factors.shape[0] == 1:
+        return np.einsum("ckp,pr->ckr", spatial, factors[0])[None]
+    n_cases, n_components, n_dwells = spatial.shape
+    flat = np.matmul(spatial.reshape(1, n_cases * n_components, n_dwells), factors)
+    return flat.reshape(len(factors), n_cases, n_components, factors.shape[-1])
+
+
 def case_sensitivities(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
     """Every term's sensitivity at every case: (cases, terms), TERMS order."""
-    return np.stack([combined(coefficients(lin, op, options, tid), TERM_BY_ID[tid].nature, options)
-                     for tid in TERM_IDS], axis=-1)
+    return case_sensitivities_over_time(lin, op, options, np.array([op.alignment_time]))[0]
+
+
+def case_sensitivities_over_time(lin: Linearization, op: OperatingPoint, options: ModelOptions,
+                                 times: np.ndarray) -> np.ndarray:
+    """Every term's sensitivity at every case and alignment time: (T, cases, terms).
+
+    :func:`case_sensitivities` at ``op.with_(alignment_time=t)`` for each t of ``times``: the
+    linearisation and the dwell coefficients do not depend on T, only the time laws' factors
+    do (:func:`time_factors_over_time`), so each term is one product over all T.
+    """
+    return np.moveaxis(_part_sensitivities(_spatial_of(lin, op, options), op, options,
+                                           np.asarray(times, dtype=float).reshape(-1), {}), 1, 2)
+
+
+SpatialOf = Callable[[str], np.ndarray]
+"""A term id → its :func:`dwell_coefficients` (cases, components, P) on some cases."""
+
+
+def _spatial_of(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> SpatialOf:
+    return lambda term_id: dwell_coefficients(lin, op, options, term_id)
+
+
+def _part_sensitivities(spatial_of: SpatialOf, op: OperatingPoint, options: ModelOptions,
+                        times: np.ndarray, factors: dict[str, np.ndarray]) -> np.ndarray:
+    """(T, terms, cases): :func:`case_sensitivities_over_time` on the cases whose dwell
+    coefficients ``spatial_of`` gives, with the cases last (the worst case reduces over them);
+    ``factors`` memoises the time laws' factors for these times.
+
+    A term whose factors are the same at every T (``constant``, ``stop``, ``turn``, the ramp
+    at one position) is evaluated once; one whose factors are positive multiples of the first
+    time's, L(T) = α(T)·L(T₀) (the ``pulse`` law's 1/T_d, the ``white`` law's 1/√T_d, the
+    ``walk`` law's √(T/3) at one position), is evaluated at T₀ and scaled, s(T) = α(T)·s(T₀):
+    every step from L to s (the sums over dwells, the cancellation test, the combinations over
+    factors and components) is positively homogeneous, so this holds exactly, and in floating
+    point to rounding (~1e-16). Other laws (the walk over several dwells, the ramp with turns)
+    are weighted at every T.
+    """
+    columns = []
+    indexed = op.procedure.indexed
+    for tid in TERM_IDS:
+        term = TERM_BY_ID[tid]
+        if term.time not in factors:
+            factors[term.time] = time_factors_over_time(op.procedure, times, term.time, options)
+        law = factors[term.time]
+        alpha = _proportion(law)
+        c = _weighted(spatial_of(tid), law if alpha is None else law[:1], indexed, tid, options)
+        column = combined(c, term.nature, options)                                  # (T, c)
+        if alpha is not None and len(law) > 1:
+            column = (np.broadcast_to(column, (len(law), column.shape[1])) if alpha is _SAME
+                      else alpha[:, None] * column)
+        columns.append(column)
+    return np.stack(columns, axis=1)
+
+
+_SAME = np.ones(0)
+"""The proportion of factors that are the same at every time."""
+
+
+def _proportion(law: np.ndarray) -> np.ndarray | None:
+    """α (T,) with law[t] = α_t·law[0] and α > 0 (:data:`_SAME` when all are equal), or None."""
+    if len(law) == 1 or law.strides[0] == 0 or bool(np.all(law == law[:1])):
+        return _SAME
+    first = law[0]
+    if first.size == 0:
+        return _SAME
+    k = int(np.argmax(np.abs(first)))
+    if first.flat[k] == 0:
+        return None
+    alpha = law.reshape(len(law), -1)[:, k] / first.flat[k]
+    if np.all(alpha > 0) and np.allclose(law, alpha[:, None, None] * first, rtol=1e-13, atol=0.0):
+        return alpha
+    return None
+
+
+@dataclass(frozen=True)
+class CaseBlock:
+    """The cases of :func:`cases` at ``headings`` (None: its own) as arrays; the
+    :class:`Case` objects are made only when asked for (the worst-case search reads the
+    arrays, the validity check a few cases)."""
+
+    op: OperatingPoint
+    algorithm: Algorithm
+    headings: tuple[float, ...] | None
+    arrays: CaseArrays
+
+    @cached_property
+    def cases(self) -> tuple[Case, ...]:
+        return tuple(cases(self.op, self.algorithm,
+                           None if self.headings is None else list(self.headings)))
+
+
+@dataclass(frozen=True)
+class Part:
+    """One block of cases of the worst-case search (the coarse grid, or a refinement), its
+    linearisation and its headings."""
+
+    blocks: tuple[CaseBlock, ...]
+    lin: Linearization
+    headings: np.ndarray
+
+    @property
+    def cases(self) -> tuple[Case, ...]:
+        return tuple(c for block in self.blocks for c in block.cases)
+
+
+TIME_BLOCK = 64
+"""Alignment times evaluated together by :func:`sensitivities_over_time` (bounds the memory of
+the (T, cases, components, factors) arrays)."""
+
+
+def sensitivities(op: OperatingPoint, options: ModelOptions) -> np.ndarray:
+    """s_i of the strict model, in the order of :data:`gyroreq.terms.TERMS`: the worst case."""
+    return _worst_over_time(op, options, np.array([op.alignment_time]))[0][0]
+
+
+def sensitivities_over_time(op: OperatingPoint, options: ModelOptions,
+                            times: Sequence[float] | np.ndarray) -> np.ndarray:
+    """s_i at each total alignment time T of ``times``: (len(times), terms), TERMS order.
+
+    Row t equals :func:`sensitivities` at ``op.with_(alignment_time=times[t])`` (to ~1e-15;
+    one time: the same number). The linearisation and :func:`dwell_coefficients` do not
+    depend on T, only the time laws' factors do (docs/model.md, "Multi-position alignment"):
+    the cases are linearised once and each term is weighted for a block of times at once
+    (:func:`_part_sensitivities`). A heading grid is refined as :func:`evaluation` does for
+    one T, once per group of times whose maxima fall on the same headings. Assumes every T
+    leaves a dwell (T > n_t·τ_i).
+    """
+    times = np.asarray(times, dtype=float).reshape(-1)
+    out = np.empty((len(times), len(TERM_IDS)))
+    for start in range(0, len(times), TIME_BLOCK):
+        block = times[start:start + TIME_BLOCK]
+        out[start:start + len(block)] = _worst_over_time(op, options, block)[0]
+    return out
+
+
+Refinement = tuple[tuple[float, ...], tuple[float, ...]]
+"""The headings of the terms' maxima on the coarse grid and on the first refinement."""
+
+
+def _worst_over_time(op: OperatingPoint, options: ModelOptions,
+                     times: np.ndarray) -> tuple[np.ndarray, list[Refinement]]:
+    """The worst case over the cases at each alignment time: (T, terms), and per time the
+    headings the grid was refined around (empty without a heading grid).
+
+    Each block of cases (the coarse grid, each refinement) is evaluated on its own; a term's
+    maximum over their union is the largest of their maxima (the rows are independent). When
+    every term's time factors are positive multiples of the first time's (one position: all
+    laws), s(T) = α(T)·s(T₀) at every case (:func:`_part_sensitivities`), so the worst case
+    is the first time's, scaled, and its maxima are on the same headings.
+    """
+    factors = {law: time_factors_over_time(op.procedure, times, law, options)
+               for law in {TERM_BY_ID[tid].time for tid in TERM_IDS}}
+    if len(times) > 1:
+        proportions = [_proportion(factors[TERM_BY_ID[tid].time]) for tid in TERM_IDS]
+        if all(a is not None for a in proportions):  # every term scales: one time is enough
+            worst, refinement = _worst_over_time(op, options, times[:1])
+            scale = np.stack([np.ones(len(times)) if a is None or a is _SAME else a
+                              for a in proportions], axis=-1)
+            return worst * scale, refinement * len(times)
+    algorithm = estimator(op, options)
+    timeless = _timeless(op)
+    base = _linearized(timeless, algorithm, None)
+    s_base = _part_sensitivities(_spatial_of(base.lin, op, options), op, options, times,
+                                 factors)                                          # (T, terms, c)
+    if not heading_grid(op, algorithm):
+        return s_base.max(axis=2), [((), ())] * len(times)
+    out = np.empty((len(times), len(TERM_IDS)))
+    keys: list[Refinement] = [((), ())] * len(times)
+    for first, rows in _groups(_maxima([base.headings], [s_base])):
+        some = _subset(factors, rows, len(times))
+        mid = _linearized(timeless, algorithm, first, HEADING_GRID_STEP, HEADING_MID_STEP)
+        s_coarse = s_base if len(rows) == len(times) else s_base[rows]
+        s_mid = _part_sensitivities(_spatial_of(mid.lin, op, options), op, options, times[rows],
+                                    some)
+        for second, sub in _groups(_maxima([base.headings, mid.headings], [s_coarse, s_mid])):
+            best = np.maximum(s_coarse[sub].max(axis=2), s_mid[sub].max(axis=2))
+            if second:
+                fine = _linearized(timeless, algorithm, second, HEADING_MID_STEP,
+                                   HEADING_REFINE_STEP)
+                s_fine = _part_sensitivities(_spatial_of(fine.lin, op, options), op, options,
+                                             times[rows[sub]],
+                                             _subset(some, sub, len(rows)))
+                best = np.maximum(best, s_fine.max(axis=2))
+            out[rows[sub]] = best
+            for t in rows[sub]:
+                keys[t] = (first, second)
+    return out, keys
+
+
+def sensitivities_over_latitude(op: OperatingPoint, options: ModelOptions,
+                                latitudes: Sequence[float] | np.ndarray) -> np.ndarray:
+    """s_i at each latitude φ (rad) of ``latitudes``: (len(latitudes), terms), TERMS order.
+
+    Row j equals :func:`sensitivities` at ``op.with_(latitude=latitudes[j])`` to ~1e-15.
+    The coarse heading grid (every latitude's same cases) is linearised three times
+    (:func:`latitude_basis`); the refinements around each latitude's maxima are linearised
+    for all latitudes at once (:func:`_linearize_stack`), as :func:`evaluation` refines for
+    one latitude. One gyro indexed to three or more directions (a linearisation by central
+    differences of a nonlinear estimator, not exactly of that form) and fewer than four
+    latitudes are evaluated one by one.
+    """
+    lats = np.asarray(latitudes, dtype=float).reshape(-1)
+    ops = [op.with_(latitude=float(phi)) for phi in lats]
+    if indexed_full(op) or len(ops) < 4:
+        return np.array([sensitivities(o, options) for o in ops]).reshape(len(ops), len(TERM_IDS))
+    algorithm = estimator(op, options)
+    times = np.array([op.alignment_time])
+    basis = latitude_basis(op, options, algorithm)
+    factors: dict[str, np.ndarray] = {}
+    coarse = [_part_sensitivities(_spatial_at(basis, o), o, options, times, factors)[0]
+              for o in ops]                                                        # (terms, c)
+    if not heading_grid(op, algorithm):
+        return np.array([s.max(axis=1) for s in coarse])
+    headings = _linearized(_timeless(op), algorithm, None).headings
+    firsts = [_maxima([headings], [s[None]])[0] for s in coarse]
+    mids = _stacked_refinements(ops, options, algorithm, firsts, HEADING_GRID_STEP,
+                                HEADING_MID_STEP)
+    seconds = [_maxima([headings, h], [s[None], m[None]])[0]
+               for s, (h, m) in zip(coarse, mids, strict=True)]
+    fines = _stacked_refinements(ops, options, algorithm, seconds, HEADING_MID_STEP,
+                                 HEADING_REFINE_STEP)
+    return np.array([np.maximum(np.maximum(s.max(axis=1), m.max(axis=1)), f.max(axis=1))
+                     for s, (_, m), (_, f) in zip(coarse, mids, fines, strict=True)])
+
+
+def latitude_basis(op: OperatingPoint, options: ModelOptions,
+                   algorithm: Algorithm) -> dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """(A, B, C) per term with :func:`dwell_coefficients` = A/W + B + C·V/W on the cases of
+    :func:`cases` at every latitude (W = Ω cos φ, V = Ω sin φ).
+
+    The gradients are G^ω = ĝ/W and G^f = a + (V/W)·b, the rate ω_b = W·u + V·v and the
+    specific force does not depend on φ (docs/model.md, "Linearisation": d_A ∝ 1/W, the
+    levelling gradients ∇θ, ∇γ depend on f only); a perturbation is a constant, a truth, or
+    a truth turned (ω̃ rows take ω_b, f_b or 1, f̃ rows f_b or 1; "Error terms"), so each
+    coefficient is of that form. A, B, C from the coefficients at (φ, Ω) = (0, Ω), (0, 2Ω)
+    and (45°, Ω). Assumes a linearisation in closed form (not one gyro indexed to three or
+    more directions, :func:`indexed_full`).
+    """
+    timeless = _timeless(op)
+    ops = (timeless.with_(latitude=0.0), timeless.with_(latitude=0.0, earth_rate=2 * op.earth_rate),
+           timeless.with_(latitude=math.pi / 4))
+    lins = [_linearized(o, algorithm, None).lin for o in ops]
+    (w1, w2, w3), v3 = [o.horizontal_earth_rate for o in ops], ops[2].vertical_earth_rate
+    out = {}
+    for tid in TERM_IDS:
+        s1, s2, s3 = (dwell_coefficients(lin, o, options, tid) for lin, o in zip(lins, ops, strict=True))
+        a = (s1 - s2) / (1.0 / w1 - 1.0 / w2)
+        b = s1 - a / w1
+        out[tid] = (a, b, (s3 - a / w3 - b) / (v3 / w3))
+    return out
+
+
+def _spatial_at(basis: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]],
+                op: OperatingPoint) -> SpatialOf:
+    """The dwell coefficients A/W + B + C·V/W at ``op``'s latitude (:func:`latitude_basis`)."""
+    w, v = op.horizontal_earth_rate, op.vertical_earth_rate
+
+    def spatial(term_id: str) -> np.ndarray:
+        a, b, c = basis[term_id]
+        return a / w + b + c * (v / w)
+
+    return spatial
+
+
+def _stacked_refinements(ops: Sequence[OperatingPoint], options: ModelOptions, algorithm: Algorithm,
+                         arounds: Sequence[tuple[float, ...]], half_width: float, step: float,
+                         ) -> list[tuple[np.ndarray, np.ndarray]]:
+    """For each operating point (differing in latitude only), the headings and the
+    sensitivities (terms, cases) of the grid of ``step`` within ±``half_width`` of each
+    heading of its ``arounds`` (:func:`_linearized`): linearised and evaluated together
+    (the cases are independent, and the term functions do not read the latitude)."""
+    key = _caseless(ops[0])
+    assert all(arounds), "every term has a maximum"
+    arrays = [CaseArrays.concatenate(
+        [_case_block(key, algorithm, tuple(float(h) for h in b + np.arange(
+            -half_width, half_width + 1e-12, step))).arrays for b in around])
+        for around in arounds]
+    timeless = [_timeless(o) for o in ops]
+    lin = _linearize_stack(timeless, arrays, algorithm)
+    times = np.array([ops[0].alignment_time])
+    sens = _part_sensitivities(_spatial_of(lin, timeless[0], options), ops[0], options, times,
+                               {})[0]
+    bounds = np.cumsum([0, *(len(a.heading) for a in arrays)])
+    return [(a.heading, sens[:, lo:hi])
+            for a, lo, hi in zip(arrays, bounds[:-1], bounds[1:], strict=True)]
+
+
+def _subset(factors: dict[str, np.ndarray], rows: np.ndarray, n: int) -> dict[str, np.ndarray]:
+    """The memoised time factors at the times ``rows`` of the ``n`` they were formed for."""
+    if len(rows) == n:
+        return factors
+    return {law: f[rows] for law, f in factors.items()}
+
+
+def _groups(keys: list[tuple[float, ...]]) -> list[tuple[tuple[float, ...], np.ndarray]]:
+    """Each distinct key (in order of first appearance) and the indices where it occurs."""
+    where: dict[tuple[float, ...], list[int]] = {}
+    for i, key in enumerate(keys):
+        where.setdefault(key, []).append(i)
+    return [(key, np.array(rows)) for key, rows in where.items()]
 
 
 @lru_cache(maxsize=256)
 def evaluation(op: OperatingPoint, options: ModelOptions) -> tuple[tuple[Case, ...], Linearization]:
     """The cases the worst case is taken over, and their linearisation (same row order).
 
-    Memoised on the frozen operating point and options: the sensitivities and the validity
-    check (:mod:`gyroreq.model.validity`) share one evaluation. Do not modify the arrays.
+    Memoised on the frozen operating point and options: the validity check
+    (:mod:`gyroreq.model.validity`) reads it. Do not modify the arrays.
 
     For a heading grid (``atan2``, one gyro indexed to three or more directions) at the
     worst heading: the 1° grid of :func:`cases`, then for each term a 0.1° grid within ±1°
@@ -583,22 +1005,31 @@ def evaluation(op: OperatingPoint, options: ModelOptions) -> tuple[tuple[Case, .
     """
     algorithm = estimator(op, options)
     timeless = _timeless(op)
-    base, lin = _linearized(timeless, algorithm, None)
     if not heading_grid(op, algorithm):
-        return base, lin
-    first = _maxima(base, case_sensitivities(lin, op, options))
-    mid_cases, mid = _refined(timeless, algorithm, first, ())
-    second = _maxima(mid_cases, case_sensitivities(mid, op, options))
+        base = _linearized(timeless, algorithm, None)
+        return base.cases, base.lin
+    first, second = _worst_over_time(op, options, np.array([op.alignment_time]))[1][0]
     return _refined(timeless, algorithm, first, second)
 
 
-def _maxima(case_list: Sequence[Case], sens: np.ndarray) -> tuple[float, ...]:
-    """The heading of each term's maximum: the first case within 1e-9 of it (a
-    heading-independent term would otherwise pick its maximum by rounding noise, and the
-    refinement would change with T)."""
-    headings = np.array([c.heading for c in case_list])
-    top = sens >= sens.max(axis=0) * (1.0 - 1e-9)
-    return tuple(float(h) for h in np.unique(headings[np.argmax(top, axis=0)]))
+def _maxima(headings: Sequence[np.ndarray], sens: Sequence[np.ndarray]) -> list[tuple[float, ...]]:
+    """Per alignment time, the headings of the terms' maxima over the blocks of cases
+    ``sens`` ((T, terms, cases) each, their cases at ``headings``, in order): for each term
+    the first case within 1e-9 of its maximum over all blocks (a heading-independent term
+    would otherwise pick its maximum by rounding noise, and the refinement would change with
+    T)."""
+    peak = sens[0].max(axis=2)
+    for block in sens[1:]:
+        peak = np.maximum(peak, block.max(axis=2))
+    threshold = (peak * (1.0 - 1e-9))[..., None]
+    chosen = np.full(peak.shape, headings[0][0])      # none within: the first case (argmax)
+    found = np.zeros(peak.shape, dtype=bool)
+    for at, block in zip(headings, sens, strict=True):
+        top = block >= threshold
+        hit = top.any(axis=2) & ~found
+        chosen[hit] = at[np.argmax(top, axis=2)[hit]]
+        found |= hit
+    return [tuple(float(h) for h in np.unique(row)) for row in chosen]
 
 
 def _timeless(op: OperatingPoint) -> OperatingPoint:
@@ -610,15 +1041,14 @@ def _timeless(op: OperatingPoint) -> OperatingPoint:
 def _refined(op: OperatingPoint, algorithm: Algorithm, first: tuple[float, ...],
              second: tuple[float, ...]) -> tuple[tuple[Case, ...], Linearization]:
     """The coarse cases, the 0.1° grids around ``first`` and the 0.01° grids around
-    ``second``, one linearisation (memoised, so its :func:`dwell_coefficients` are shared by
-    every alignment time)."""
+    ``second``, one linearisation (memoised)."""
     parts = [_linearized(op, algorithm, None),
              _linearized(op, algorithm, first, HEADING_GRID_STEP, HEADING_MID_STEP)]
     if second:
         parts.append(_linearized(op, algorithm, second, HEADING_MID_STEP, HEADING_REFINE_STEP))
-    case_list = tuple(c for part, _ in parts for c in part)
-    lin = parts[0][1]
-    arrays = [np.concatenate([getattr(p, name) for _, p in parts])
+    case_list = tuple(c for part in parts for c in part.cases)
+    lin = parts[0].lin
+    arrays = [np.concatenate([getattr(part.lin, name) for part in parts])
               for name in ("gyro_gradient", "accel_gradient", "rate", "force")]
     return case_list, replace(lin, gyro_gradient=arrays[0], accel_gradient=arrays[1],
                               rate=arrays[2], force=arrays[3], spatial={})
@@ -626,20 +1056,46 @@ def _refined(op: OperatingPoint, algorithm: Algorithm, first: tuple[float, ...],
 
 @lru_cache(maxsize=512)
 def _linearized(op: OperatingPoint, algorithm: Algorithm, around: tuple[float, ...] | None,
-                half_width: float = 0.0, step: float = 0.0,
-                ) -> tuple[tuple[Case, ...], Linearization]:
+                half_width: float = 0.0, step: float = 0.0) -> Part:
     """The cases of :func:`cases` (``around`` None) or the grids of ``step`` within
-    ±``half_width`` of each heading in ``around``, and their linearisation."""
+    ±``half_width`` of each heading in ``around``, and their linearisation (memoised, so
+    that its :func:`dwell_coefficients` are shared by every alignment time)."""
+    key = _caseless(op)
+    blocks: tuple[CaseBlock, ...]
     if around is None:
-        case_list = list(cases(op, algorithm))
+        blocks = (_case_block(key, algorithm, None),)
     else:
-        fine = np.concatenate([b + np.arange(-half_width, half_width + 1e-12, step)
-                               for b in around])
-        case_list = list(cases(op, algorithm, headings=list(fine)))
-    return tuple(case_list), linearize(op, case_list, algorithm)
+        blocks = tuple(_case_block(key, algorithm,
+                                   tuple(float(h) for h in b + np.arange(-half_width,
+                                                                         half_width + 1e-12, step)))
+                       for b in around)
+    arrays = CaseArrays.concatenate([block.arrays for block in blocks])
+    return Part(blocks, _linearize_arrays(op, arrays, algorithm), arrays.heading)
 
 
-def sensitivities(op: OperatingPoint, options: ModelOptions) -> np.ndarray:
-    """s_i of the strict model, in the order of :data:`gyroreq.terms.TERMS`: the worst case."""
-    _, lin = evaluation(op, options)
-    return np.max(case_sensitivities(lin, op, options), axis=0)
+def _caseless(op: OperatingPoint) -> OperatingPoint:
+    """``op`` without what the cases do not depend on (the latitude and the alignment time)."""
+    return op.with_(latitude=0.0, alignment_time=0.0)
+
+
+@lru_cache(maxsize=2048)
+def _case_block(op: OperatingPoint, algorithm: Algorithm,
+                headings: tuple[float, ...] | None) -> CaseBlock:
+    """The cases of :func:`cases` at ``headings`` (None: its own) as arrays, memoised on
+    ``op`` without latitude and time (:func:`_caseless`), so every latitude shares them.
+
+    Where every heading has the same tilt and branch cases (all but the three-axis
+    arcsin-arccos estimator, whose branches depend on the heading), the arrays are those
+    cases tiled over the headings; otherwise they are read from the cases.
+    """
+    if op.configuration == "three-axis" and algorithm == "arcsin-arccos":
+        block = CaseBlock(op, algorithm, headings, CaseArrays.of([]))
+        return replace(block, arrays=CaseArrays.of(block.cases))
+    pattern = list(cases(op, algorithm, headings=[0.0]))     # also checks the heading's domain
+    at = np.array(case_headings(op, algorithm) if headings is None else headings, dtype=float)
+    n = len(pattern)
+    arrays = CaseArrays(np.repeat(at, n), np.tile(np.array([c.pitch for c in pattern]), len(at)),
+                        np.tile(np.array([c.roll for c in pattern]), len(at)),
+                        np.repeat(np.array([_natural_branch(float(h)) == "asin" for h in at],
+                                           dtype=bool), n))
+    return CaseBlock(op, algorithm, headings, arrays)
