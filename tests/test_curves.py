@@ -27,7 +27,7 @@ from gyroreq.analyses.curves import (
 from gyroreq.inputs.spec import load_spec
 from gyroreq.model import ModelOptions, OperatingPoint
 from gyroreq.numbers import ARCMIN
-from gyroreq.report import plots
+from gyroreq.report import plots, svg_charts
 from gyroreq.report.i18n import Translator
 from gyroreq.terms import TERM_IDS
 
@@ -203,7 +203,7 @@ def test_zeros_are_gaps_not_clamped():
 
 
 def test_log_ticks_label_decades_or_within_a_decade_the_minor_ticks():
-    assert [t for _, t in plots.log_ticks(0.03, 40.0).major] == ["10⁻¹", "10⁰", "10¹"]
-    narrow = plots.log_ticks(1.5, 9.0)
+    assert [t for _, t in svg_charts.log_ticks(0.03, 40.0).major] == ["10⁻¹", "10⁰", "10¹"]
+    narrow = svg_charts.log_ticks(1.5, 9.0)
     assert [t for _, t in narrow.major] == ["2", "3", "5"]
-    assert plots.linear_ticks(-4.0, 84.0, 9).major[0] == (0.0, "0")
+    assert svg_charts.linear_ticks(-4.0, 84.0, 9).major[0] == (0.0, "0")
