@@ -255,19 +255,21 @@ def render_or_fail(document: dict[str, Any], fmt: str, **options: Any) -> str:
 
     A user template is the user's code (sandboxed): its syntax errors, undefined names,
     sandbox violations, missing includes and the exceptions its expressions raise
-    (``1/0``, ``1 + "a"``) are one line naming the template and its line. An exception
+    (``1/0``, ``1 + "a"``) are one line naming the template and its line. So is going over
+    a limit of the sandbox (its time, its output, the size of a value it builds: see
+    :data:`gyroreq.report.render.TEMPLATE_TIME_LIMIT_S`), the line where known. An exception
     raised outside the template's own frames is not the template's: it propagates.
     """
     import jinja2
 
-    from gyroreq.report.render import render
+    from gyroreq.report.render import TemplateLimitError, render
 
     template = options.get("template")
     if template is None:
         return render(document, fmt, **options)
     try:
         return render(document, fmt, **options)
-    except jinja2.TemplateError as err:
+    except (jinja2.TemplateError, TemplateLimitError) as err:
         line = getattr(err, "lineno", None) or _template_line(err, template)
         raise InputError(one_line(f"template error: {err}"), file=str(template),
                          line=line) from None

@@ -15,6 +15,8 @@ import textwrap
 from collections.abc import Callable
 from typing import Any
 
+from gyroreq.report.plot_text import plain
+
 MET = "#2ca02c"
 NOT_MET = "#d62728"
 REQUIREMENT = "#222222"
@@ -28,14 +30,9 @@ def compare_plots(document: dict[str, Any], tr: Callable[..., str]) -> dict[str,
     return {"totals": totals_bars(document, tr)}
 
 
-def _plain(text: str) -> str:
-    """Text drawn as written: matplotlib would read ``$…$`` in a name as mathtext."""
-    return text.replace("$", r"\$")
-
-
 def _label(candidate: dict[str, Any], width: int = 34) -> str:
     lines = textwrap.wrap(f"{candidate['rank']}. {candidate['name']}", width) or [""]
-    return _plain("\n".join(lines[:2]) + ("…" if len(lines) > 2 else ""))
+    return plain("\n".join(lines[:2]) + ("…" if len(lines) > 2 else ""))
 
 
 def totals_bars(document: dict[str, Any], tr: Callable[..., str]) -> str:
@@ -74,7 +71,7 @@ def totals_bars(document: dict[str, Any], tr: Callable[..., str]) -> str:
                 xs = [c["scenarios"][k]["total_arcmin"] for c in cands]
                 handles.append(ax.scatter(xs, ys, marker=marker, s=20, color="white",
                                           edgecolors="black", linewidths=0.8, zorder=3,
-                                          label=_plain(scn["name"])))
+                                          label=plain(scn["name"])))
         line = ax.axvline(target, color=REQUIREMENT, ls="--", lw=1.2, zorder=4,
                           label=tr("plot_requirement", target=format_number(target)))
         handles.insert(0, line)

@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from gyroreq.report.output import write_atomic_with
+from gyroreq.report.plot_text import plain
 from gyroreq.report.plots import STYLE, figure_svg, pyplot
 
 COLORS = {"raw": "#1f77b4", "decimated": "#aec7e8", "clipped": "#d62728",
@@ -46,14 +47,14 @@ def noise_axes(ax: Any, scenario: dict[str, Any], target: float) -> None:
     times = series["times_s"]
     for key, data in series["methods"].items():
         label = next(m["label"] for m in scenario["methods"] if m["key"] == key)
-        ax.plot(times, data["a_arcmin"], color=COLORS.get(key), linewidth=0.9, label=label,
+        ax.plot(times, data["a_arcmin"], color=COLORS.get(key), linewidth=0.9, label=plain(label),
                 linestyle="--" if key == "decimated" else "-")
     ax.axhspan(-target, target, color="#dddddd", alpha=0.5, label=f"±{target:g}′")
     ax.set_xscale("log")
     ax.set_ylim(-5 * target, 5 * target)
     ax.set_xlabel("time, s")
     ax.set_ylabel("A(t) − A, arcmin")
-    ax.set_title(scenario["label"], fontsize=9)
+    ax.set_title(plain(scenario["label"]), fontsize=9)
     ax.legend(fontsize=7)
 
 
@@ -64,7 +65,7 @@ def write_plot(doc: dict[str, Any], path: str | Path, dpi: float | None = None) 
     panels = 1 + (len(study["scenarios"]) if study else 0)
     fig, axes = plt.subplots(panels, 1, figsize=(7.0, 3.4 * panels), squeeze=False)
     histogram_axes(axes[0][0], doc)
-    axes[0][0].set_title(f"{doc['name']}: azimuth error", fontsize=9)
+    axes[0][0].set_title(f"{plain(doc['name'])}: azimuth error", fontsize=9)
     if study:
         for ax, scenario in zip(axes[1:, 0], study["scenarios"], strict=True):
             noise_axes(ax, scenario, study["target_arcmin"])

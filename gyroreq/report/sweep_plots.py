@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from gyroreq.report.i18n import Translator
+from gyroreq.report.plot_text import plain
 
 
 def sweep_svgs(doc: dict[str, Any], tr: Translator) -> dict[str, str]:
@@ -33,7 +34,7 @@ def sweep_svgs(doc: dict[str, Any], tr: Translator) -> dict[str, str]:
         if positive and xs[-1] / xs[0] > 20:
             ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel(f"{doc['field']}, {doc['unit']}")
+        ax.set_xlabel(plain(f"{doc['field']}, {doc['unit']}"))
         ax.set_ylabel(tr("plot_delta_a", level=doc["statistical_level"]))
         ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # outside the data
         return {"sweep": figure_svg(fig)}
