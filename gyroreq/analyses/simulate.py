@@ -696,6 +696,20 @@ def dwell_truths(rate_case: np.ndarray, force_case: np.ndarray,
     return np.einsum("rj,rjk->rk", rate_case, rz), np.einsum("rj,rjk->rk", force_case, rz)
 
 
+def _dwell_start(triad: TriadErrors, truth: np.ndarray, axis: int, force: np.ndarray | None, total: float,
+                 start: float, walk: np.ndarray, extra_bias: np.ndarray | None,
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(slope, walk density, mean output) of one axis at a dwell starting at ``start``: the
+    ramp's slope δω/T (zero for the other in-run laws), the bias walk's density, and the
+    mean output (truth + errors) + slope·start + density·B(start) (+ ``extra_bias``)."""
+    slope = triad.drift[:, axis] / total if triad.drift_law == "ramp" else np.zeros(triad.runs)
+    density = triad.bias_walk_density(total)[:, axis]
+    mean = mean_output(triad, truth, axis, force) + slope * start + density * walk
+    if extra_bias is not None:
+        mean = mean + extra_bias
+    return slope, density, mean
+
+
 def dwell_output(grid: TimeGrid, triad: TriadErrors, truth: np.ndarray, axis: int, *, start: float,
                  total: float, walk: np.ndarray, phase: np.ndarray,
                  generators: Sequence[np.random.Generator] | None, work: np.ndarray | None = None,
@@ -726,11 +740,7 @@ def dwell_output(grid: TimeGrid, triad: TriadErrors, truth: np.ndarray, axis: in
     parts of the dwell's θ(T_d) (:func:`cumulative_output`).
     """
     runs = triad.runs
-    slope = triad.drift[:, axis] / total if triad.drift_law == "ramp" else np.zeros(runs)
-    density = triad.bias_walk_density(total)[:, axis]
-    mean = mean_output(triad, truth, axis, force) + slope * start + density * walk
-    if extra_bias is not None:
-        mean = mean + extra_bias
+    slope, density, mean = _dwell_start(triad, truth, axis, force, total, start, walk, extra_bias)
     walk_step = np.zeros(runs)
     cumulative = cumulative_output(grid, mean, slope, triad.noise_density, triad.readout_sigma,
                                    generators, work, walk_density=density, walk_end=walk_step,
@@ -951,12 +961,8 @@ def mean_from_end(triad: TriadErrors, truth: np.ndarray, axis: int, *, dwell: fl
     walk. Equals :func:`dwell_output` on the same noise (one position, a = 0, B(0) = 0,
     T = T_d: :func:`average_output`) up to rounding.
     """
-    runs = triad.runs
-    slope = triad.drift[:, axis] / total if triad.drift_law == "ramp" else np.zeros(runs)
-    density = triad.bias_walk_density(total)[:, axis]
-    mean = mean_output(triad, truth, axis, force) + slope * start + density * walk_start
-    if extra_bias is not None:
-        mean = mean + extra_bias
+    slope, density, mean = _dwell_start(triad, truth, axis, force, total, start, walk_start,
+                                        extra_bias)
     theta = (0.5 * slope * dwell + mean) * dwell + white + density * walk_integral
     if triad.pulse > 0:
         counts = np.floor(theta / triad.pulse + phase) - np.floor(phase)
