@@ -23,6 +23,17 @@ TABLE1_VALUES = {
 TABLE1_VALUES_SI = np.array([TABLE1_VALUES.get(tid, 0.0) for tid in TERM_IDS])
 """The same in TERMS order, 0 for the optional terms the paper does not give."""
 
+EVERY_TERM_1SIGMA = {
+    **TABLE1_VALUES,
+    "gyro.g_sensitivity": 0.01 * DEG_PER_H / 9.81,        # 0.01 deg/h per g
+    "gyro.rate_random_walk": 0.1 * DEG_PER_H / 60,        # 0.1 deg/h/√h
+    "accel.velocity_random_walk": 0.01 / 60,              # 0.01 m/s/√h
+    "indexing.angle_error": 20 * ARCSEC,
+    "indexing.repeatability": 0.01 * DEG_PER_H,
+}
+"""A 1σ value (SI) for every term: Table 1 column 2 and plausible values for the others
+(the simulation tests draw every error at once)."""
+
 
 @pytest.fixture
 def cyclone4_path() -> Path:

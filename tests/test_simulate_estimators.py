@@ -24,6 +24,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from conftest import EVERY_TERM_1SIGMA
 
 from gyroreq.analyses.simulate import (
     ErrorLevels,
@@ -52,22 +53,8 @@ HEADING = 30 * DEG  # three-axis: the arcsin branch (|cos A| > |sin A|), 15° fr
 RUNS = 3000
 W = EARTH_RATE * math.cos(LAT)
 
-VALUES = {  # 1σ of each term, SI
-    "gyro.bias_repeatability": 0.01 * DEG_PER_H,
-    "gyro.in_run_bias": 0.01 * DEG_PER_H,
-    "gyro.scale_factor": 10e-6,
-    "gyro.misalignment": 15 * ARCSEC,
-    "gyro.quantization": 0.5 * ARCSEC,
-    "gyro.random_walk": 0.001 * DEG / 60,          # 0.001 deg/√h
-    "gyro.g_sensitivity": 0.01 * DEG_PER_H / 9.81,  # 0.01 deg/h per g
-    "gyro.rate_random_walk": 0.1 * DEG_PER_H / 60,  # 0.1 deg/h/√h
-    "accel.bias_repeatability": 1e-3,
-    "accel.in_run_bias": 3e-4,
-    "accel.scale_factor": 100e-6,
-    "accel.misalignment": 15 * ARCSEC,
-    "accel.quantization": 1e-4,
-    "accel.velocity_random_walk": 0.01 / 60,         # 0.01 m/s/√h
-}
+VALUES = {t: v for t, v in EVERY_TERM_1SIGMA.items()  # 1σ of each term, SI
+          if not t.startswith("indexing.")}  # one position: no turn
 INDEXING = {t for t in TERM_IDS if t.startswith("indexing.")}  # one position: no turn
 assert set(VALUES) == set(TERM_IDS) - INDEXING
 LEVELS = ErrorLevels(np.array([VALUES.get(t, 0.0) for t in TERM_IDS]))

@@ -26,6 +26,7 @@ import math
 
 import numpy as np
 import pytest
+from conftest import EVERY_TERM_1SIGMA
 
 from gyroreq.analyses.simulate import (
     DwellSchedule,
@@ -48,24 +49,7 @@ ARCSEC = DEG / 3600
 RUNS = 2000
 K_SIGMA = 4.0
 
-VALUES = {  # 1σ of each term, SI
-    "gyro.bias_repeatability": 0.01 * DEG_PER_H,
-    "gyro.in_run_bias": 0.01 * DEG_PER_H,
-    "gyro.scale_factor": 10e-6,
-    "gyro.misalignment": 15 * ARCSEC,
-    "gyro.quantization": 0.5 * ARCSEC,
-    "gyro.random_walk": 0.001 * DEG / 60,
-    "gyro.g_sensitivity": 0.01 * DEG_PER_H / 9.81,
-    "gyro.rate_random_walk": 0.1 * DEG_PER_H / 60,
-    "accel.bias_repeatability": 1e-3,
-    "accel.in_run_bias": 3e-4,
-    "accel.scale_factor": 100e-6,
-    "accel.misalignment": 15 * ARCSEC,
-    "accel.quantization": 1e-4,
-    "accel.velocity_random_walk": 0.01 / 60,
-    "indexing.angle_error": 20 * ARCSEC,
-    "indexing.repeatability": 0.01 * DEG_PER_H,
-}
+VALUES = dict(EVERY_TERM_1SIGMA)  # 1σ of each term, SI
 assert set(VALUES) == set(TERM_IDS)
 LEVELS = ErrorLevels(np.array([VALUES[t] for t in TERM_IDS]))
 NOISE = {"gyro.random_walk", "gyro.rate_random_walk", "accel.velocity_random_walk"}
