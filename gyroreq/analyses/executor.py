@@ -95,18 +95,21 @@ class LocalExecutor(Executor):
             return
         pending: collections.deque[Future[R]] = collections.deque()
         source = iter(items)
-        with ThreadPoolExecutor(max_workers=min(self.workers, len(items))) as pool:
-            try:
-                for item in itertools.islice(source, self.IN_FLIGHT * self.workers):
+        pool = ThreadPoolExecutor(max_workers=min(self.workers, len(items)))
+        finished = False
+        try:
+            for item in itertools.islice(source, self.IN_FLIGHT * self.workers):
+                pending.append(pool.submit(fn, item))
+            while pending:
+                result = pending.popleft().result()
+                for item in itertools.islice(source, 1):
                     pending.append(pool.submit(fn, item))
-                while pending:
-                    result = pending.popleft().result()
-                    for item in itertools.islice(source, 1):
-                        pending.append(pool.submit(fn, item))
-                    yield result
-            finally:  # stopped early (an error, Ctrl-C): what has not started never will
-                for future in pending:
-                    future.cancel()
+                yield result
+            finished = True
+        finally:
+            # Stopped early (an error, Ctrl-C): what has not started never will, and the
+            # caller does not wait for what runs (the threads end with their item).
+            pool.shutdown(wait=finished, cancel_futures=True)
 
 
 class DaskExecutor(Executor):

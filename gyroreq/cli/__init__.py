@@ -11,6 +11,7 @@ A SPEC argument of ``-`` reads the spec from standard input (``<stdin>`` in mess
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
 from importlib import import_module
@@ -83,5 +84,12 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def entry_point() -> None:
-    """Console-script entry: ``sys.exit(main())``."""
-    sys.exit(main())
+    """Console-script entry: ``sys.exit(main())``; after Ctrl-C the process ends at once
+    (``os._exit``: no wait for worker threads still finishing their item; the output and
+    temporary files were already removed on the way out of the command)."""
+    code = main()
+    if code == INTERRUPTED:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
+    sys.exit(code)
