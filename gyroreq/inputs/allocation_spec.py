@@ -38,9 +38,10 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from gyroreq.errors import InputError
+from gyroreq.errors import InputError, show_value
 from gyroreq.inputs.spec import Spec, load_spec, to_level
 from gyroreq.inputs.units import convert, parse_fraction
+from gyroreq.inputs.yamlio import shown_field
 from gyroreq.model import OperatingPoint
 from gyroreq.terms import TERM_BY_ID, TERM_IDS
 
@@ -102,7 +103,7 @@ def parse_allocation(spec: Spec) -> AllocationSpec:
     for tid, weight, dotted in _per_term(section.get("weights"), "weights", free, where):
         if not (isinstance(weight, (int, float)) and not isinstance(weight, bool)
                 and math.isfinite(weight) and weight > 0):
-            raise where.error(f"expected a finite positive number, got {weight!r}", dotted)
+            raise where.error(f"expected a finite positive number, got {show_value(weight, 80)}", dotted)
         weights[tid] = float(weight)
     lower, upper = _bounds(section.get("bounds"), free, spec, where, units)
     scenarios = (Scenario("base", spec.op), *_scenarios(section.get("scenarios") or [], spec, where))
@@ -140,7 +141,7 @@ class _Where:
         return None
 
     def error(self, message: str, dotted: str) -> InputError:
-        return InputError(message, file=self.file, field=dotted, line=self.line(dotted))
+        return InputError(message, file=self.file, field=shown_field(dotted), line=self.line(dotted))
 
 
 # --------------------------------------------------------------------------- term ids
@@ -152,25 +153,25 @@ def _is_glob(pattern: str) -> bool:
 def resolve_ids(pattern: str, dotted: str, where: _Where) -> list[str]:
     """The term ids ``pattern`` names (an id or a glob), or an error naming ``dotted``."""
     if not isinstance(pattern, str):
-        raise where.error(f"expected a term id such as 'gyro.random_walk', got {pattern!r}",
+        raise where.error(f"expected a term id such as 'gyro.random_walk', got {show_value(pattern, 80)}",
                           dotted)
     if _is_glob(pattern):
         matched = [tid for tid in TERM_IDS if fnmatch.fnmatchcase(tid, pattern)]
         if not matched:
-            raise where.error(f"'{pattern}' matches no term id; ids are group.name, e.g. "
+            raise where.error(f"{show_value(pattern, 80)} matches no term id; ids are group.name, e.g. "
                               f"'gyro.*' or 'accel.bias_repeatability'", dotted)
         return matched
     if pattern not in TERM_BY_ID:
         close = difflib.get_close_matches(pattern, TERM_IDS, n=1, cutoff=0.6)
         hint = f" (did you mean '{close[0]}'?)" if close else ""
-        raise where.error(f"unknown term id '{pattern}'{hint}; expected one of: "
+        raise where.error(f"unknown term id {show_value(pattern, 80)}{hint}; expected one of: "
                           + ", ".join(TERM_IDS), dotted)
     return [pattern]
 
 
 def _select_list(items: object, dotted: str, where: _Where) -> set[str]:
     if not isinstance(items, list):
-        raise where.error(f"expected a list of term ids or globs, got {items!r}", dotted)
+        raise where.error(f"expected a list of term ids or globs, got {show_value(items, 80)}", dotted)
     out: set[str] = set()
     for i, pattern in enumerate(items):
         out.update(resolve_ids(pattern, f"{dotted}[{i}]", where))
@@ -196,7 +197,7 @@ def _per_term(mapping: object, key: str, free: tuple[str, ...], where: _Where,
         return []
     dotted_section = f"{SECTION}.{key}"
     if not isinstance(mapping, Mapping):
-        raise where.error(f"expected a mapping of term ids to values, got {mapping!r}",
+        raise where.error(f"expected a mapping of term ids to values, got {show_value(mapping, 80)}",
                           dotted_section)
     globs, exact = [], []
     for pattern, value in mapping.items():
@@ -227,7 +228,7 @@ def quantity_si(value: object, term_id: str, dotted: str, req_sigma: float,
         number, unit = value["value"], value.get("unit", "")
         value = f"{number!r} {unit}" if unit or term.dimension else number
     if sigma != "bound" and not (isinstance(sigma, (int, float)) and sigma in (1, 2, 3)):
-        raise where.error(f"expected sigma 1, 2, 3 or 'bound', got {sigma!r}", dotted)
+        raise where.error(f"expected sigma 1, 2, 3 or 'bound', got {show_value(sigma, 80)}", dotted)
     try:
         converted = convert(value, term.dimension, field=dotted)
     except InputError as err:
@@ -235,7 +236,7 @@ def quantity_si(value: object, term_id: str, dotted: str, req_sigma: float,
         raise where.error(message, dotted) from None
     if converted.value < 0:
         raise where.error(f"expected a non-negative value (a tolerance is a magnitude), "
-                          f"got {value!r}", dotted)
+                          f"got {show_value(value, 80)}", dotted)
     return to_level(converted.value_si, sigma, req_sigma), converted.unit
 
 
@@ -253,7 +254,7 @@ def _fixed(section: object, spec: Spec, where: _Where, literal_free: set[str],
         entries = [(p, v, f"{dotted_section}.{p}") for p, v in section.items()]
     else:
         raise where.error(f"expected a list of term ids or a mapping of ids to values, got "
-                          f"{section!r}", dotted_section)
+                          f"{show_value(section, 80)}", dotted_section)
     for pattern, value, dotted in entries:
         ids = resolve_ids(pattern, dotted, where)
         if not _is_glob(pattern) and pattern in literal_free:
@@ -278,7 +279,7 @@ def _bounds(section: object, free: tuple[str, ...], spec: Spec, where: _Where,
     for tid, bound, dotted in _per_term(section, "bounds", free, where):
         if not isinstance(bound, Mapping) or not bound or set(bound) - {"min", "max"}:
             raise where.error(f"expected {{min: VALUE, max: VALUE}} (either or both), got "
-                              f"{bound!r}", dotted)
+                              f"{show_value(bound, 80)}", dotted)
         lo = hi = None
         if "min" in bound:
             lo, units[tid] = quantity_si(bound["min"], tid, f"{dotted}.min", spec.sigma, where)
@@ -286,7 +287,7 @@ def _bounds(section: object, free: tuple[str, ...], spec: Spec, where: _Where,
         if "max" in bound:
             hi, units[tid] = quantity_si(bound["max"], tid, f"{dotted}.max", spec.sigma, where)
             if hi <= 0:
-                raise where.error(f"expected a positive ceiling, got {bound['max']!r}",
+                raise where.error(f"expected a positive ceiling, got {show_value(bound['max'], 80)}",
                                   f"{dotted}.max")
             upper[tid] = hi
         if lo is not None and hi is not None and lo > hi:
@@ -302,7 +303,8 @@ OVERRIDABLE = ("site", "alignment")
 
 def _scenarios(items: object, spec: Spec, where: _Where) -> list[Scenario]:
     if not isinstance(items, list):
-        raise where.error(f"expected a list of scenarios, got {items!r}", f"{SECTION}.scenarios")
+        raise where.error(f"expected a list of scenarios, got {show_value(items, 80)}",
+                          f"{SECTION}.scenarios")
     out = []
     for k, item in enumerate(items):
         dotted = f"{SECTION}.scenarios[{k}]"

@@ -21,7 +21,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Literal
 
-from gyroreq.errors import InputError
+from gyroreq.errors import InputError, show_value
 from gyroreq.inputs.conventions import DECLARED_LEVELS, Convention, convention
 from gyroreq.inputs.schema import (
     DATASHEET_FORMAT_VERSION,
@@ -265,6 +265,9 @@ def _value(term_id: str, raw: dict[str, Any], sigma_map: dict[str, Sigma],
     assumption = raw.get("assumption")
     if isinstance(raw.get("value"), dict):  # per axis: the worst axis, since any may be the one
         axes = raw["value"]
+        if not axes:
+            raise ctx.error("expected a number or per-axis values such as {x: 0.8, y: 0.9, z: 1.1}, "
+                            "got an empty mapping {}", f"{dotted}.value")
         worst = max(axes, key=lambda a: axes[a])
         raw = {**raw, "value": axes[worst]}
         listed = ", ".join(f"{a}: {v:g}" for a, v in axes.items())
@@ -345,7 +348,7 @@ def _extra_time(raw: dict[str, Any], key: str, conv: Convention | None, dotted: 
         raise ctx.error(f"'{key}' applies only to kind 'average_std'", f"{dotted}.{key}")
     seconds = convert_quantity(raw[key], "[time]", field=f"{dotted}.{key}", example="100 s")
     if not seconds.value_si > 0:
-        raise ctx.error(f"expected a positive time, got {raw[key]!r}", f"{dotted}.{key}")
+        raise ctx.error(f"expected a positive time, got {show_value(raw[key], 80)}", f"{dotted}.{key}")
     return seconds.value_si
 
 
@@ -359,7 +362,8 @@ def _band(raw: dict[str, Any], kind: str | None, dotted: str,
     low, high = (convert_quantity(f, "1 / [time]", field=f"{dotted}.band", example="10 Hz")
                  .value_si for f in raw["band"])
     if not 0 <= low < high:
-        raise ctx.error(f"expected a band [low, high] with 0 <= low < high, got {raw['band']}",
+        raise ctx.error(f"expected a band [low, high] with 0 <= low < high, got "
+                        f"{show_value(raw['band'], 80)}",
                         f"{dotted}.band")
     return (low, high)
 
@@ -422,4 +426,17 @@ def spec_with_datasheet(spec: Spec, sheet: Datasheet) -> Spec:
     name = f"{sheet.name} against {spec.name}"
     notes = (f"Sensor values from the datasheet {sheet.file or sheet.name}"
              f"{' (' + sheet.source.title + ')' if getattr(sheet.source, 'title', None) else ''}.")
-    return replace(spec, sensors=sensors, name=name, notes=notes)
+    return replace(spec, sensors=sensors, name=name, notes=notes,
+                   technology=datasheet_technology(sheet))
+
+
+def datasheet_technology(sheet: Datasheet) -> dict[str, str]:
+    """``{gyro, accel}``: the technology of a datasheet's gyros and accelerometers (each only
+    where the sheet covers that group and says it)."""
+    out: dict[str, str] = {}
+    if "gyro" in sheet.groups:
+        out["gyro"] = sheet.technology
+    accel = sheet.technology if sheet.kind == "accelerometer" else sheet.accel_technology
+    if "accel" in sheet.groups and accel:
+        out["accel"] = accel
+    return out

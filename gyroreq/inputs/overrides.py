@@ -16,9 +16,9 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from gyroreq.errors import InputError
+from gyroreq.errors import InputError, show_value
 from gyroreq.inputs.schema import spec_schema
-from gyroreq.inputs.yamlio import parse_value
+from gyroreq.inputs.yamlio import parse_value, shown_field
 from gyroreq.terms import TERMS
 
 TERM_GROUPS: frozenset[str] = frozenset(t.group for t in TERMS)
@@ -40,7 +40,7 @@ class Override:
 
 def parse_override(text: str) -> Override:
     """``FIELD=VALUE`` → :class:`Override` (the field resolved, the value read as YAML)."""
-    option = f"--set {text[:80]}"
+    option = f"--set {shown_field(text)}"
     name, sep, value = text.partition("=")
     name = name.strip()
     if not sep or not name:
@@ -92,9 +92,9 @@ def _check_path(o: Override, schema: dict[str, Any]) -> None:
         child = _property(node, key, defs)
         if child is None:
             known = sorted(_properties(node, defs))
-            where = ".".join(o.path[:depth]) or "the spec"
+            where = shown_field(".".join(o.path[:depth])) or "the spec"
             hint = f" (expected one of {', '.join(known)})" if known else ""
-            raise InputError(f"{where} has no field {key!r}{hint}", field=o.option)
+            raise InputError(f"{where} has no field {show_value(key, 80)}{hint}", field=o.option)
         node = child
     node = _resolve(node, defs)
     if _only_list(node):

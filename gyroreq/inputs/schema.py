@@ -77,6 +77,7 @@ def spec_schema() -> dict[str, Any]:
             "allocation": _allocation(),
             "check": _check(),
             "reference": _reference(),
+            "technology": _technology(),
         },
         "required": ["gyroreq", "name", "site", "alignment"],
         "additionalProperties": False,
@@ -97,6 +98,12 @@ def _candidates() -> dict[str, Any]:
                        "accel: PATH} (optionally with a name)")}
     return {"type": "array", "items": item, "minItems": 1,
             "description": "datasheets for `gyroreq compare SPEC`"}
+
+
+def _technology() -> dict[str, Any]:
+    return _object({"gyro": {"enum": list(TECHNOLOGIES)}, "accel": {"enum": list(TECHNOLOGIES)}},
+                   description="the sensors' technology (the datasheet's names), e.g. {gyro: RLG}; "
+                               "the reports label the sensor groups by it")
 
 
 def _reference() -> dict[str, Any]:

@@ -24,7 +24,7 @@ import numpy as np
 from gyroreq.errors import InputError, join_field, show_value
 from gyroreq.inputs.schema import FORMAT_VERSION, QUANTITY_FIELDS, spec_schema
 from gyroreq.inputs.units import Converted, convert, describe_dimension, parse_fraction
-from gyroreq.inputs.yamlio import load_source
+from gyroreq.inputs.yamlio import load_source, shown_field
 from gyroreq.model.dwells import single_axis_mode
 from gyroreq.model.earth import NORMAL_GRAVITY_FORMULA, normal_gravity
 from gyroreq.model.operating_point import (
@@ -139,6 +139,9 @@ class Spec:
     the latitude the budget is shown at (the binding one, :mod:`gyroreq.solve.latitude_range`)."""
     gravity_given: bool = False
     """Whether ``site.gravity`` was stated (else normal gravity at each latitude)."""
+    technology: dict[str, str] = field(default_factory=dict)
+    """The sensors' technology, ``{gyro: RLG, accel: quartz}`` (either may be absent): the
+    reports' group labels follow it."""
 
     @property
     def sigma(self) -> float:
@@ -252,11 +255,12 @@ class ErrorContext:
             dotted = dotted.rpartition(".")[0]
 
     def error(self, message: str, dotted: str | None) -> InputError:
-        return InputError(message, file=self.file, field=dotted or None,
+        return InputError(message, file=self.file, field=shown_field(dotted) if dotted else None,
                           line=self.line(dotted or ""))
 
     def locate(self, err: InputError) -> InputError:
-        return InputError(err.message, file=self.file, field=err.field,
+        return InputError(err.message, file=self.file,
+                          field=shown_field(err.field) if err.field else None,
                           line=self.line(err.field or ""))
 
 
@@ -326,7 +330,7 @@ def _unknown_key(err: Any, dotted: str, ctx: ErrorContext) -> InputError:
     allowed = list(err.schema.get("properties", {}))
     extras = [str(k) for k in err.instance if k not in allowed]
     key = min(extras, key=lambda k: ctx.line(join_field(dotted, k)) or 0)
-    message = f"unknown key '{key}'{_did_you_mean(key, allowed)}; expected one of: " + \
+    message = f"unknown key {show_value(key, 80)}{_did_you_mean(key, allowed)}; expected one of: " + \
         ", ".join(allowed)
     return ctx.error(message, join_field(dotted, key))
 
@@ -453,7 +457,8 @@ def _build(raw: dict[str, Any], ctx: ErrorContext) -> Spec:
                 options=options, requirement=requirement, sensors=sensors,
                 gravity_source=gravity_source, raw=raw, lines=ctx.lines,
                 warnings=ctx.warnings, latitude_range=latitude_range,
-                gravity_given="gravity" in raw["site"])
+                gravity_given="gravity" in raw["site"],
+                technology=dict(raw.get("technology") or {}))
 
 
 def _quantity(value: object, dotted: str) -> Converted:

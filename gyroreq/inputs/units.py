@@ -107,14 +107,14 @@ def _preprocess(text: str) -> str:
         text = pattern.sub(replacement, text)
     for symbol, name in _SYMBOLS.items():
         text = text.replace(symbol, name)
-    text = _ROOT_SIGN_RE.sub(r"(\1)**0.5", text)
+    text = _ROOT_SIGN_RE.sub(r"((\1)**0.5)", text)  # parenthesised: √h^2 is h, not h**(0.5**2)
     text = text.replace("√(", "sqrt(")
     text = _expand_sqrt(text)
     return text.replace("^", "**").strip()
 
 
 def _expand_sqrt(text: str) -> str:
-    """Replace every ``sqrt(X)`` (and ``rt(X)``) by ``(X)**0.5``, with nested parentheses."""
+    """Replace every ``sqrt(X)`` (and ``rt(X)``) by ``((X)**0.5)``, with nested parentheses."""
     while (match := _SQRT_RE.search(text)) is not None:
         start, depth = match.end(), 1
         for pos in range(start, len(text)):
@@ -123,7 +123,7 @@ def _expand_sqrt(text: str) -> str:
                 break
         else:
             raise ValueError(f"unbalanced parentheses in {text!r}")
-        text = f"{text[:match.start()]}({text[start:pos]})**0.5{text[pos + 1:]}"
+        text = f"{text[:match.start()]}(({text[start:pos]})**0.5){text[pos + 1:]}"
     return text
 
 
@@ -176,7 +176,8 @@ def split_quantity(text: str) -> tuple[float, str]:
     return float(match["num"]), normalise_unit(match["rest"])
 
 
-_EXPONENT_RE = re.compile(r"(?:\*\*|\^)\(?[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:/\d+)?\)?")
+_EXPONENT_RE = re.compile(r"(?:\*\*|\^)\(?[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?(?:/\d+)?\)?")
+_POWER_RE = re.compile(r"\*\*|\^")
 _STRAY_RE = re.compile(r"""(?<![A-Za-z_])[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?  # a number
                            |[+]|(?<![A-Za-z])-|-(?![A-Za-z])  # a sum (a hyphen between letters is a name)""",
                        re.VERBOSE)
@@ -203,10 +204,25 @@ def _check_unit_text(unit: str) -> None:
     if stray is not None:
         raise ValueError(f"unexpected {stray!r} in the unit {text[:80]!r}: a quantity is one number "
                          "and one unit (no spaces inside a number, no factor or sum after the unit)")
+    _check_powers(normalise_unit(text))
     for exponent in _EXPONENT_RE.findall(text):
         if abs(_exponent_value(exponent)) > 9:
             raise ValueError(f"exponent {exponent!r} in the unit {text[:80]!r} is out of range "
                              "(at most 9 in magnitude)")
+
+
+def _check_powers(text: str) -> None:
+    """Every ``**``/``^`` takes a plain number (``s^2``, ``h**-0.5``, ``h^(1/2)``) and no power
+    is raised again (``deg**9**9``, ``deg**(9**9**9)``): pint would evaluate such a tower as an
+    integer with hundreds of millions of digits (a hang) or overflow a float."""
+    for power in _POWER_RE.finditer(text):
+        exponent = _EXPONENT_RE.match(text, power.start())
+        if exponent is None:
+            raise ValueError(f"unparsable unit {text[:80]!r}: an exponent must be a number, such "
+                             "as s^2 or h^(1/2)")
+        if _POWER_RE.match(text, exponent.end()):
+            raise ValueError(f"unparsable unit {text[:80]!r}: a power of a power (write one "
+                             "exponent, such as s^2 or h^(1/2))")
 
 
 def _exponent_value(exponent: str) -> float:
@@ -257,7 +273,7 @@ def parse_unit(unit: str) -> pint.Quantity:
         if not isinstance(parsed, ureg.Quantity):
             parsed = ureg.Quantity(float(parsed))
         size = float(parsed.to_base_units().magnitude)
-    except (TypeError, ValueError):  # a complex factor, e.g. sqrt(-1)
+    except (TypeError, ValueError, ArithmeticError):  # a complex factor (sqrt(-1)), an overflow
         size = math.nan
     if not (math.isfinite(size) and size > 0):
         hint = " (a decimal comma? write 0.01, not 0,01)" if re.match(r"\s*,\d", unit) else ""
@@ -378,10 +394,12 @@ def _to_base(number: float, unit: str, one: object, dimension: str, original: ob
     if one.dimensionality != _dimensionality(dimension):  # type: ignore[attr-defined]
         got = _format_dimensionality(one.dimensionality)  # type: ignore[attr-defined]
         if got == "dimensionless":
-            misalignment = field.removesuffix(".unit").removesuffix(".value").endswith("misalignment")
+            misalignment = (field.removesuffix(".unit").removesuffix(".value").endswith("misalignment")
+                            and "azimuth_error" not in field)  # reference.azimuth_error.*: an azimuth
             if dimension == "[angle]" and unit.strip() in CROSS_AXIS_UNITS and misalignment:
                 return number * _base_magnitude(unit)  # a cross-axis sensitivity: 1 % is 0.01 rad
-            got = "no unit; a unit is required" if not unit else f"'{unit}' is a dimensionless ratio"
+            got = ("no unit; a unit is required" if not unit
+                   else f"{show_value(unit, 80)} is a dimensionless ratio")
         raise InputError(f"expected {expected}, got {show_value(original)} ({got})", field=field)
     si = number * _base_magnitude(unit)
     if not math.isfinite(si):
@@ -399,7 +417,10 @@ def in_unit(value_si: float, term_id: str, unit: str) -> float | None:
     """An SI value of the term ``term_id`` expressed in ``unit`` (None when infinite)."""
     if not math.isfinite(value_si):
         return None
-    return from_si(value_si, TERM_BY_ID[term_id].dimension, unit)
+    dimension = TERM_BY_ID[term_id].dimension
+    if dimension == "[angle]" and unit.strip() in CROSS_AXIS_UNITS and term_id.endswith(".misalignment"):
+        return value_si / _base_magnitude(unit)  # a cross-axis sensitivity, as read: 1 % is 0.01 rad
+    return from_si(value_si, dimension, unit)
 
 
 def parse_fraction(raw: object, *, open_interval: bool = False) -> float:

@@ -22,7 +22,7 @@ from typing import Any, ClassVar
 
 import yaml
 
-from gyroreq.errors import InputError, join_field, one_line
+from gyroreq.errors import InputError, join_field, one_line, show_value
 from gyroreq.inputfiles import record as record_input
 
 _FLOAT_1_2 = re.compile(
@@ -64,6 +64,19 @@ STDIN_NAME = "<stdin>"
 """How messages and documents name standard input."""
 
 _stdin_text: str | None = None
+
+
+FIELD_LIMIT = 80
+"""The most characters of a dotted field a message shows (a spec's longest is about 50; a
+longer one holds a user's key, and messages echo at most 80 characters of what a user wrote)."""
+
+
+def shown_field(field: str, limit: int = FIELD_LIMIT) -> str:
+    """A dotted field as a message shows it: control, format and line-break characters of a
+    key escaped (a key may be any YAML string, ``"a\\nb"`` too), at most ``limit`` characters."""
+    if not field.isprintable():
+        field = "".join(c if c.isprintable() else repr(c)[1:-1] for c in field)
+    return field if len(field) <= limit else field[: limit - 3] + "..."
 
 
 def read_stdin() -> str:
@@ -165,18 +178,37 @@ def read_text(path: Path, *, file: str) -> str:
 
 
 def _parse(text: str, *, file: str) -> tuple[object, dict[str, int]]:
-    loader = _SafeLoader(text)
+    try:
+        loader = _SafeLoader(text)
+    except UnicodeEncodeError as exc:  # a lone surrogate: an undecodable byte of a --set argument
+        raise InputError("not UTF-8 text (an undecodable byte)", file=file,
+                         line=text.count("\n", 0, exc.start) + 1) from None
     try:
         node = loader.get_single_node()
         if node is None:
             raise InputError("the file is empty; expected a YAML mapping", file=file, line=1)
-        _check_expanded_size(node, file=file)
+        too_long = _check_expanded_size(node, file=file)
         lines: dict[str, int] = {"": node.start_mark.line + 1}
         _record_lines(node, "", lines, set(), file=file)
-        data = loader.construct_document(node)
+        if too_long is not None:  # named by its field now that the fields' lines are known
+            line = too_long.start_mark.line + 1
+            field = max((path for path, at in lines.items() if at == line and path),
+                        key=len, default=None)
+            raise InputError(f"an integer of {len(str(too_long.value))} digits; expected a number "
+                             f"of at most {MAX_INTEGER_DIGITS} digits", file=file,
+                             field=shown_field(field) if field else None, line=line)
+        try:
+            data = loader.construct_document(node)
+        except (ValueError, TypeError, KeyError, IndexError, AttributeError, OverflowError):
+            raise _scalar_error(node, file=file) from None  # e.g. !!int 1e3, a date 2001-13-45
         _check_numbers(data, "", lines, file=file)
     except yaml.MarkedYAMLError as exc:
         raise _yaml_error(exc, file=file) from None
+    except yaml.reader.ReaderError as exc:  # a character YAML does not allow: no mark, a position
+        line = text.count("\n", 0, exc.position) + 1
+        shown = f"U+{exc.character:04X}" if isinstance(exc.character, int) else repr(exc.character)
+        raise InputError(f"malformed YAML: the character {shown} is not allowed ({exc.reason})",
+                         file=file, line=line) from None
     except yaml.YAMLError as exc:
         raise InputError(f"malformed YAML: {one_line(str(exc))}", file=file) from None
     except RecursionError:
@@ -189,13 +221,15 @@ def _parse(text: str, *, file: str) -> tuple[object, dict[str, int]]:
     return data, lines
 
 
-def _check_expanded_size(root: yaml.Node, *, file: str) -> None:
+def _check_expanded_size(root: yaml.Node, *, file: str) -> yaml.ScalarNode | None:
     """Refuse a document whose aliases expand to more than :data:`MAX_EXPANDED_NODES` nodes.
 
     Sizes are memoised per node, so the check costs one visit per distinct node however
-    often an alias repeats it. Integer scalars are also capped at
-    :data:`MAX_INTEGER_DIGITS` digits here, before they are converted.
+    often an alias repeats it. Returns the first integer scalar longer than
+    :data:`MAX_INTEGER_DIGITS` digits (None if none): it must be refused before it is
+    converted, under its field's name.
     """
+    too_long: yaml.ScalarNode | None = None
     sizes: dict[int, int] = {}
     open_nodes: set[int] = set()  # the nodes being sized: the path from the root (depth first)
     stack: list[tuple[yaml.Node, bool]] = [(root, False)]
@@ -213,16 +247,44 @@ def _check_expanded_size(root: yaml.Node, *, file: str) -> None:
             stack.append((node, True))
             stack.extend((child, False) for child in children if id(child) not in sizes)
             continue
-        if (isinstance(node, yaml.ScalarNode) and node.tag == _INT_TAG
+        if (too_long is None and isinstance(node, yaml.ScalarNode) and node.tag == _INT_TAG
                 and len(str(node.value).lstrip("+-")) > MAX_INTEGER_DIGITS):
-            raise InputError(f"integer of {len(str(node.value))} digits (expected a number of at most "
-                             f"{MAX_INTEGER_DIGITS} digits)", file=file, line=node.start_mark.line + 1)
+            too_long = node
         open_nodes.discard(id(node))
         sizes[id(node)] = 1 + sum(sizes.get(id(child), 1) for child in children)
         if sizes[id(node)] > MAX_EXPANDED_NODES:
             raise InputError(f"YAML aliases expand to more than {MAX_EXPANDED_NODES} nodes "
                              "(expected a plain spec; anchors and aliases are not needed)",
                              file=file, line=node.start_mark.line + 1)
+    return too_long
+
+
+def _scalar_error(root: yaml.Node, *, file: str) -> InputError:
+    """The error for the first scalar whose tag (explicit, or resolved such as a timestamp)
+    cannot construct it: PyYAML raises plain ValueError, KeyError, … for those."""
+    probe = _SafeLoader("")
+    seen: set[int] = set()
+    stack = [root]
+    try:
+        while stack:
+            node = stack.pop()
+            if id(node) in seen:
+                continue
+            seen.add(id(node))
+            stack.extend(reversed(_children(node)))
+            if not isinstance(node, yaml.ScalarNode):
+                continue
+            try:
+                probe.construct_object(node, deep=True)
+            except Exception as exc:
+                tag = str(node.tag).removeprefix("tag:yaml.org,2002:")
+                why = f" ({one_line(str(exc))[:80]})" if tag == "timestamp" and isinstance(exc, ValueError) \
+                    else ""  # "month must be in 1..12"; int()'s and the others' say nothing more
+                return InputError(f"{show_value(node.value)} cannot be read as a YAML {tag}{why}; quote it "
+                                  "to make it a string", file=file, line=node.start_mark.line + 1)
+    finally:
+        probe.dispose()
+    return InputError("malformed YAML: a value its tag cannot construct", file=file)
 
 
 def _children(node: yaml.Node) -> list[yaml.Node]:
@@ -241,7 +303,7 @@ def _check_numbers(data: object, path: str, lines: Mapping[str, int], *, file: s
     """
     if isinstance(data, float) and not math.isfinite(data):
         raise InputError(f"expected a finite number, got {data}", file=file,
-                         line=lines.get(path), field=path or None)
+                         line=lines.get(path), field=shown_field(path) or None)
     if isinstance(data, dict):
         for key, value in data.items():
             _check_numbers(value, join_field(path, str(key)), lines, file=file)
@@ -262,7 +324,8 @@ def _record_lines(node: yaml.Node, path: str, lines: dict[str, int], seen: set[i
             key = str(key_node.value) if isinstance(key_node, yaml.ScalarNode) else "?"
             line = key_node.start_mark.line + 1
             if key in keys_here and key != "<<":
-                raise InputError("duplicate key", file=file, line=line, field=join_field(path, key))
+                raise InputError("duplicate key", file=file, line=line,
+                                 field=shown_field(join_field(path, key)))
             keys_here.add(key)
             child = join_field(path, key)
             lines.setdefault(child, line)

@@ -1,0 +1,1 @@
+"""Fuzzing helpers of the test suite (``tests/fuzz/mutate.py``: the mutation fuzzer)."""
