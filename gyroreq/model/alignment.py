@@ -169,7 +169,13 @@ def azimuth_single_axis(rate_y: np.ndarray, force_y: np.ndarray, gravity: float,
     """
     sin_e = np.clip(-np.asarray(force_y, dtype=float) / gravity, -1.0, 1.0)
     cos_e = np.sqrt(1.0 - sin_e**2)
-    cos_a = np.clip((rate_y + vertical_rate * sin_e) / (horizontal_rate * cos_e), -1.0, 1.0)
+    numerator = np.asarray(rate_y + vertical_rate * sin_e, dtype=float)
+    # An axis read as vertical (cos e = 0) has no azimuth: the quotient is ±∞ (clipped to
+    # ±1, as an implementation's clip would), or 0/0, taken as 0 (A = 90°).
+    with np.errstate(divide="ignore", invalid="ignore"):
+        quotient = np.where(cos_e > 0, numerator / (horizontal_rate * cos_e),
+                            np.sign(numerator) * np.inf)
+    cos_a = np.clip(np.nan_to_num(quotient, nan=0.0), -1.0, 1.0)
     return np.where(east_half, np.arccos(cos_a), -np.arccos(cos_a))
 
 

@@ -170,6 +170,8 @@ def horizontal_rate_error(op: OperatingPoint, algorithm: str, case: strict.Case,
         def argument(r: np.ndarray, f: np.ndarray) -> float:
             sin_e = float(np.clip(-f[1] / op.gravity, -1.0, 1.0))
             cos_e = math.sqrt(1.0 - sin_e**2)
+            if cos_e == 0.0:  # the accelerometer reads the axis as vertical: no azimuth at all
+                return math.inf
             return (float(r[1]) + op.vertical_earth_rate * sin_e) / (op.horizontal_earth_rate * cos_e)
 
         arg = argument(rate_e, force_e)
