@@ -64,3 +64,6 @@ reference:
     accel.in_run_bias: 0.07 arcmin
     accel.scale_factor: 0.05 arcmin
     accel.misalignment: {value: 1, unit: arcsec, bound: upper}
+
+technology:                 # the paper's laser gyros (LG); its accelerometers' type is not stated
+  gyro: RLG

@@ -145,11 +145,12 @@ def test_stale_report_fails_and_fresh_report_passes(tmp_path, capsys):
     main(["report", BALANCED, "-o", str(stored)])
     code, out = run(capsys, BALANCED, "--report", str(stored))
     assert code == 0, out
-    stored.write_text(stored.read_text().replace("0.001 deg/h", "0.002 deg/h"))
+    # the report writes the unit in Unicode after a no-break space (0.001 °/h, not 0.001 deg/h)
+    stored.write_text(stored.read_text().replace("0.001\u00a0°/h", "0.002\u00a0°/h"))
     code, out = run(capsys, BALANCED, "--report", str(stored))
     assert code == 1
     line = next(f for o in check_spec(BALANCED, report_file=str(stored)) for f in o.findings).line
-    assert "0.002 deg/h" in stored.read_text().splitlines()[line - 1]
+    assert "0.002\u00a0°/h" in stored.read_text().splitlines()[line - 1]
     assert "report: stale" in out
 
 

@@ -48,10 +48,11 @@ def test_report_markdown_layout(cyclone4_path, capsys):
     main(["report", str(cyclone4_path)])
     out = capsys.readouterr().out
     assert out.index("Laser gyros") < out.index("Accelerometers")
-    assert "| run-to-run bias Δω | `gyro.bias_repeatability` | 0.01 deg/h | 4.20 |" in out
+    # units in Unicode, joined to their number by a no-break space (U+00A0)
+    assert "| run-to-run bias Δω | `gyro.bias_repeatability` | 0.01\u00a0°/h | 4.20 |" in out
     assert "Total, RSS" in out and "Total, linear sum" in out
     assert "NOT met" in out
-    assert "φ = 57°" in out and "T = 360 s" in out and "ψ = 0" in out, out
+    assert "φ = 57°" in out and "T = 360\u00a0s" in out and "ψ = 0" in out, out
     assert "at 1σ" in out
 
 

@@ -275,7 +275,10 @@ def test_standalone_tex_compiles(tmp_path, capsys, lang):
     assert main(["compare", str(EXAMPLE), "-o", str(target), "--standalone", "--lang", lang]) == 0
     capsys.readouterr()
     tex = target.read_text(encoding="utf-8")
-    assert tex.count(r"\subsection*") == N_CANDIDATES and tex.count(r"\begin{tabular}") == N_CANDIDATES + 1
+    # one section and one per-term table per candidate; the ranking is a longtable (it may
+    # run over a page)
+    assert tex.count(r"\subsection*") == N_CANDIDATES and tex.count(r"\begin{tabular}") == N_CANDIDATES
+    assert tex.count(r"\begin{longtable}") >= 1
     proc = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", target.name],
                           cwd=tmp_path, capture_output=True, text=True, errors="replace", timeout=120)
     assert proc.returncode == 0, proc.stdout[-3000:]

@@ -147,11 +147,12 @@ def test_the_curve_plots_keep_every_element(balanced_document):
     for tid in noise:  # each noise term in its colour, named in the legend
         assert f'stroke="{plots.term_color(tid)}"' in time_svg
     assert "total (RSS)" in time_svg and "target 3′" in time_svg and "the spec: 360" in time_svg
-    assert "ΔA, arcmin (1σ)" in time_svg  # the statistical level in the axis label
+    # the statistical level in the axis label (its unit in Unicode: ′ for arcmin, ° for deg)
+    assert "ΔA, ′ (1σ)" in time_svg
     assert "10⁰" in time_svg and "10³" in time_svg  # decades of the log axes
     assert 'stroke="#d62728" stroke-width="1" stroke-dasharray="3.7,1.6"' in time_svg  # requirement
     assert 'stroke="#7f7f7f" stroke-width="1" stroke-dasharray="1,1.65"' in time_svg  # the spec's T
-    assert "the spec: 57" in svgs["latitude"] and "latitude φ, deg" in svgs["latitude"]
+    assert "the spec: 57" in svgs["latitude"] and "latitude φ, °" in svgs["latitude"]
     assert all(f"procedure {p}" in svgs["procedures"] for p in ("1", "2", "4"))
     for key in ("time", "latitude", "procedures"):  # the legend right of the data area
         assert legend_box(svgs[key])[0] > frame(svgs[key])[2]

@@ -95,4 +95,5 @@ def test_html_diff(tmp_path):
     assert main(["diff", str(BALANCED), new, "-o", str(out)]) == 1
     page = out.read_text(encoding="utf-8")
     assert page.startswith("<!DOCTYPE html>") and 'data-id="gyro.bias_repeatability"' in page
-    assert 'class="verdict not-met"' in page and "met → not_met" in page
+    # the verdicts are written in words (not_met → "not met"), as in every language
+    assert 'class="verdict not-met"' in page and "met → not met" in page

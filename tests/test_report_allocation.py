@@ -95,9 +95,10 @@ def test_cyclone4_markdown_shows_the_columns_with_their_basis(cyclone4_path, cap
     # the paper's convention counts a pulse as k_q = √2; the σ reading as 1/√6 and the bound as 1
     paper = float(gyroreq.budget(cyclone4_path).loc["accel.quantization", "azimuth_error_arcmin"])
     sigma, bound = paper / math.sqrt(2) / math.sqrt(6), paper / math.sqrt(2)
-    assert (f"| pulse value q | `accel.quantization` | 0.0001 m/s | 0.000213 | {sigma:.3g} | "
-            f"{bound:.6f} | 0.0 % | 0.425 m/s | 0.905 | **4251** | 1.41 m/s |") in out
-    assert "| run-to-run bias Δω | `gyro.bias_repeatability` | 0.01 deg/h | 4.20 |" in out
+    # units in Unicode, joined to their number (and % to its) by a no-break space
+    assert (f"| pulse value q | `accel.quantization` | 0.0001\u00a0m/s | 0.000213 | {sigma:.3g} | "
+            f"{bound:.6f} | 0.0\u00a0% | 0.425\u00a0m/s | 0.905 | **4251** | 1.41\u00a0m/s |") in out
+    assert "| run-to-run bias Δω | `gyro.bias_repeatability` | 0.01\u00a0°/h | 4.20 |" in out
     total = next(line for line in out.splitlines() if line.startswith("| **Total, RSS**"))
     assert "**4.99**" in total and "**3.00**" in total  # the spec's, and the allocation's = target
 

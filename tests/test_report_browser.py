@@ -25,7 +25,7 @@ def test_html_report_renders_in_chromium(tmp_path, browser, cyclone4_path, lang)
     rows = browser.find_elements("css selector", "table#table1 tr.term")
     assert len(rows) == 11
     assert rows[0].get_attribute("data-id") == "gyro.bias_repeatability"
-    assert "4.20" in rows[0].text
+    assert ("4.20" if lang == "en" else "4,20") in rows[0].text  # ru: a decimal comma (GOST 8.417)
     plots = browser.find_elements("css selector", "figure.plot svg")
     assert len(plots) == 5  # contributions, waterfall, ΔA(T), ΔA(φ), ratios
     for svg in plots:

@@ -61,7 +61,8 @@ def test_csv_flattens_the_published_values_into_columns(cyclone4_path, capsys):
     assert "{" not in text and "published" not in rows[0]
     assert [k for k in rows[0] if k.startswith("published.")] == [
         "published.text", "published.unit", "published.arcmin", "published.upper_bound",
-        "published.tolerance_arcmin", "published.model_in_unit", "published.reproduced"]
+        "published.tolerance_arcmin", "published.model_in_unit", "published.reproduced",
+        "published.unit_display"]  # the unit's display form (Unicode) was added after the rest
     assert sum(r["published.reproduced"] == "True" for r in rows) == 7
     by_id = {r["id"]: r for r in rows}
     first = by_id["gyro.bias_repeatability"]
@@ -156,8 +157,9 @@ def test_user_template_renders_with_documented_variables(tmp_path, cyclone4_path
     template.write_text("{{ doc.name }}|{{ doc.terms|length }}|{{ tr('gyros') }}|"
                         "{{ term_name('gyro.quantization') }}|{{ doc.total.rss_arcmin|num }}|{{ lang }}\n")
     _, text = report(tmp_path, cyclone4_path, "--template", str(template), "--lang", "ru")
+    # under --lang ru the num filter writes a decimal comma (GOST 8.417), as the bundled templates do
     assert text.strip() == ("Cyclone-4 SINS alignment (paper, Table 1)|11|Лазерные гироскопы (ЛГ)|"
-                            "цена импульса|4.99|ru")
+                            "цена импульса|4,99|ru")
 
 
 def test_user_template_is_sandboxed(tmp_path, cyclone4_path, capsys):
@@ -240,7 +242,9 @@ def _report_json(spec) -> str:
     return out.getvalue()
 
 
-@pytest.mark.parametrize(("lang", "size"), [("en", "auto"), ("ru", "A4")])
+# en: letter, no longer "auto": the @page size follows --paper, whose default is letter for en
+# and A4 for ru/uk (tests/test_latex_complete.py checks --paper itself)
+@pytest.mark.parametrize(("lang", "size"), [("en", "letter"), ("ru", "A4")])
 def test_html_has_a_print_stylesheet(tmp_path, cyclone4_path, lang, size):
     _, html = report(tmp_path, cyclone4_path, "--format", "html", "--lang", lang)
     assert f"@page {{ size: {size}; margin: 15mm; }}" in html

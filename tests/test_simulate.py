@@ -352,7 +352,8 @@ def test_simulate_single_axis_markdown_and_terms_null_without_per_term(spec_file
                  "--rate", "10"])
     out = capsys.readouterr().out
     assert code == 0
-    assert "1 LG + 1 AC" in out and "| **Simulated** |" in out
+    # no technology stated: "one gyro + one accelerometer", not the paper's laser-gyro "1 LG + 1 AC"
+    assert "1 LG + 1 AC" not in out and "| **Simulated** |" in out
     main(["simulate", str(spec_file()), "--runs", "5", "--rate", "10", "--format", "json"])
     doc = json.loads(capsys.readouterr().out)
     assert all(t["simulated_arcmin"] is None for t in doc["terms"])

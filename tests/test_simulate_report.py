@@ -26,7 +26,12 @@ def test_simulate_tex_table(tmp_path, cyclone4_path):
     main(["simulate", str(cyclone4_path), "--runs", "50", "--per-term", "--no-progress",
           "--standalone", "-o", str(target)])
     tex = target.read_text(encoding="utf-8")
-    assert r"\toprule" in tex and tex.count(r"\texttt{") == 11
+    from conftest import TABLE1_VALUES
+
+    assert r"\toprule" in tex
+    plain = tex.replace(r"\allowbreak{}", "")  # ids may break after '.' and '_'
+    for tid in TABLE1_VALUES:  # the paper's 11 terms, each a row of the per-term table
+        assert r"\texttt{" + tid.replace("_", r"\_") + "}" in plain
     if shutil.which("pdflatex") is None:
         pytest.skip("pdflatex not installed")
     proc = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", target.name],

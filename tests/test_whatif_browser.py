@@ -189,7 +189,8 @@ def test_whatif_keeps_the_statistical_levels(tmp_path, browser):
     open_document(browser, tmp_path, before)
     assert_matches(page_state(browser), before)
     unit = 'tr.whatif-term[data-id="{}"] td:nth-child(4)'
-    assert browser.find_element("css selector", unit.format("gyro.bias_repeatability")).text == "deg/h (3σ)"
+    # the unit as a person reads it (Unicode), no longer as typed (deg/h)
+    assert browser.find_element("css selector", unit.format("gyro.bias_repeatability")).text == "°/h (3σ)"
     assert browser.find_element("css selector", unit.format("accel.quantization")).text == "m/s (1σ)"
     type_value(browser, "gyro.bias_repeatability", "0.06")
     type_value(browser, "accel.quantization", "0,5")  # a decimal comma is accepted

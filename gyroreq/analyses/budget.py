@@ -65,6 +65,8 @@ class BudgetResult:
     bound_sum: float = 0.0  # rad: linear sum of the bound reading
     overrides: tuple[str, ...] = ()
     """Model options that override the judged reading's rules (``model.axes: worst`` …)."""
+    technology: dict[str, str] = field(default_factory=dict)
+    """The spec's ``technology`` ({gyro, accel}), for the report's group labels."""
 
     @property
     def statistic(self) -> str:
@@ -160,6 +162,7 @@ def compute_budget(spec: Spec) -> BudgetResult:
                         warnings=list(spec.warnings), validity=checked,
                         sigma_rss=float(combine_rss(sigma_errors)),
                         bound_sum=float(combine_sum(bound_errors)), overrides=overrides(spec),
+                        technology=dict(spec.technology),
                         validity_reason=validity_reason(checked, spec.op,
                                                         {tid: spec.sensors[tid] for tid in spec.sensors}))
 

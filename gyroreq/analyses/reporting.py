@@ -190,6 +190,7 @@ def _procedures(spec: Spec, *, design: bool) -> dict[str, Any]:
     return procedures_document(options, spec.op.alignment_time, spec.op.procedure.name, best)
 
 
-def needs_curves(fmt: str, template: object = None) -> bool:
-    """Plots (HTML, or a user's template that may draw them) need the curves."""
-    return fmt == "html" or template is not None
+def needs_curves(fmt: str, template: object = None, *, figures: bool = False) -> bool:
+    """Plots (HTML, a LaTeX bundle with its ``figures``, or a user's template that may draw
+    them) need the curves."""
+    return fmt == "html" or template is not None or (figures and fmt == "tex")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
@@ -91,14 +92,21 @@ def add_report_arguments(parser: argparse.ArgumentParser, formats: tuple[str, ..
 
 
 def add_render_arguments(parser: argparse.ArgumentParser) -> None:
-    """``--lang``, ``--standalone`` and ``--template`` of the report layer."""
+    """``--lang``, ``--paper``, ``--standalone`` and ``--template`` of the report layer."""
     parser.add_argument("--lang", choices=("en", "ru", "uk"), default="en",
                         help="language of headings and term names (default: en)")
+    # the choices of gyroreq.report.render.PAPER_SIZES (not imported: --help stays fast)
+    parser.add_argument("--paper", choices=("a4", "letter"), default=None,
+                        help="page size of the LaTeX document and of the HTML page's print "
+                             "stylesheet (default: a4 for --lang ru/uk, letter for en)")
     parser.add_argument("--standalone", action="store_true",
-                        help="LaTeX: a complete compilable document instead of a table fragment")
+                        help="LaTeX: a complete compilable document instead of a table fragment; "
+                             "-o FOLDER/ (or an existing folder) or -o FILE.zip with --format tex "
+                             "writes it as report.tex with its figures as PDF (figures/*.pdf)")
     parser.add_argument("--template", metavar="PATH", default=None,
                         help="render with your own jinja2 template (sandboxed; variables: "
-                             "doc, tr, term_name, lang, plots, standalone, version)")
+                             "doc, tr, term_name, lang, paper, plots, figures, standalone, "
+                             "version)")
 
 
 DPI_RANGE = (30.0, 1200.0)
@@ -201,13 +209,18 @@ def output_format(args: argparse.Namespace, formats: tuple[str, ...]) -> str:
     """
     if args.format:
         return args.format
+    output = getattr(args, "output", None) or ""
+    if "tex" in formats and (output.endswith(("/", os.sep)) or output.lower().endswith(".zip")):
+        return "tex"  # a folder (named with its '/') or a .zip: LaTeX with its figures
     return (output_suffix_format(getattr(args, "output", None), formats)
             or _suffix_format(getattr(args, "template", None), formats) or "md")
 
 
 def write_report(document: dict[str, Any], fmt: str, args: argparse.Namespace) -> None:
     """Render ``document`` with the report layer and write it (atomically to -o FILE);
-    ``--reproducible`` leaves out its ``run`` object (wall times)."""
+    ``--reproducible`` leaves out its ``run`` object (wall times). LaTeX to a folder or a
+    ``.zip`` (:func:`gyroreq.report.bundle.is_bundle_target`) is the standalone document with
+    its figures as PDF (:mod:`gyroreq.report.bundle`, :mod:`gyroreq.report.pdf_figures`)."""
     from gyroreq.report.output import emit
 
     if getattr(args, "reproducible", False):
@@ -226,8 +239,25 @@ def write_report(document: dict[str, Any], fmt: str, args: argparse.Namespace) -
         return
     if template is not None:
         check_template(template)
-    text = render_or_fail(document, fmt, lang=getattr(args, "lang", "en"),
-                          standalone=getattr(args, "standalone", False), template=template)
+    lang, paper = getattr(args, "lang", "en"), getattr(args, "paper", None)
+    from gyroreq.report.bundle import is_bundle_target
+
+    if fmt == "tex" and is_bundle_target(args.output):
+        # a folder or a .zip: the complete document and its figures as PDF files
+        from gyroreq.report.bundle import REPORT_TEX, check_bundle_target, figure_path, write_bundle
+        from gyroreq.report.pdf_figures import pdf_figures
+
+        check_bundle_target(args.output)
+        drawn = pdf_figures(document, lang)
+        paths = {name: figure_path(name) for name in drawn}
+        text = render_or_fail(document, fmt, lang=lang, standalone=True, template=template,
+                              paper=paper, figures=paths)
+        write_bundle(args.output, {REPORT_TEX: text.encode("utf-8"),
+                                   **{paths[name]: data for name, data in drawn.items()}},
+                     reproducible=getattr(args, "reproducible", False))
+        return
+    text = render_or_fail(document, fmt, lang=lang, standalone=getattr(args, "standalone", False),
+                          template=template, paper=paper)
     emit(text, args.output)
 
 

@@ -59,7 +59,10 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--format {fmt} writes the balanced tolerances as requirements: the spec "
                          "needs a requirement (e.g. requirement: {azimuth: 3 arcmin})",
                          file=spec.file, field="requirement")
-    report = build_report(spec, with_curves=needs_curves(fmt, args.template),
+    from gyroreq.report.bundle import is_bundle_target
+
+    report = build_report(spec, with_curves=needs_curves(fmt, args.template,
+                                                         figures=is_bundle_target(args.output)),
                           solve_for=args.solve_for)
     if report.allocation_failure is not None and fmt in ("reqs", "reqif"):
         from gyroreq.solve.allocate import SolverError

@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING, Any
 
 from gyroreq.numbers import ARCMIN
 from gyroreq.report.document import procedure_document
+from gyroreq.report.unit_text import display
 
 if TYPE_CHECKING:
     from gyroreq.solve.inverse import InverseResult, Readiness
@@ -41,6 +42,7 @@ def allocation_document(document: dict[str, Any], inverse: InverseResult) -> dic
         row.update({
             "tolerance": t.tolerance,
             "tolerance_unit": t.unit,
+            "tolerance_unit_display": display(t.unit),
             "tolerance_si": _finite(t.tolerance_si),
             "contribution_arcmin": _finite(t.contribution, ARCMIN),
             "ratio": _finite(t.ratio),
@@ -121,6 +123,7 @@ def procedures_document(options: list[ProcedureOption], total_time: float, spec_
             finite = term is not None and math.isfinite(term.tolerance_si)
             values.append(term.tolerance if finite and term is not None else None)
             unbounded.append(term is not None and not finite)
-        tolerances.append({"id": tid, "unit": units[tid], "values": values, "unbounded": unbounded})
+        tolerances.append({"id": tid, "unit": units[tid], "unit_display": display(units[tid]),
+                           "values": values, "unbounded": unbounded})
     return {"spec": spec_name, "best": best.procedure.name if best is not None else None,
             "rows": rows, "tolerances": tolerances}

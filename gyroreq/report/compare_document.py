@@ -21,7 +21,13 @@ from gyroreq import __version__
 from gyroreq.inputs.conventions import DEFAULT_KIND
 from gyroreq.inputs.units import in_unit
 from gyroreq.numbers import ARCMIN, format_number
-from gyroreq.report.document import azimuth_arcmin, operating_point_document, sigma_label
+from gyroreq.report.document import (
+    azimuth_arcmin,
+    operating_point_document,
+    sigma_label,
+    technology_document,
+)
+from gyroreq.report.unit_text import display
 from gyroreq.terms import TERM_BY_ID, TERMS
 
 if TYPE_CHECKING:
@@ -50,6 +56,7 @@ def compare_document(result: CompareResult) -> dict[str, Any]:
         "name": spec.name,
         "notes": spec.notes,
         "file": spec.file,
+        "technology": technology_document(spec.technology),
         "statistical_level": level,
         "operating_point": operating_point_document(result),
         "scenarios": [_scenario(result, k) for k in range(len(result.scenarios))],
@@ -62,6 +69,7 @@ def compare_document(result: CompareResult) -> dict[str, Any]:
                 {"id": t.id, "name": t.name, "symbol": t.symbol,
                  "tolerance_si": _finite(float(tol[i])), "si_unit": t.si_unit,
                  "tolerance": _in(t.id, float(tol[i]), _unit(t.id)), "unit": _unit(t.id),
+                 "unit_display": display(_unit(t.id)),
                  "unbounded": math.isinf(float(tol[i]))}
                 for i, t in enumerate(TERMS)],
         },
@@ -119,10 +127,24 @@ def _candidate(c: CandidateResult, rank: int, result: CompareResult) -> dict[str
                       for k, s in enumerate(result.scenarios)],
         "budget_left_arcmin": c.budget_left / ARCMIN,
         "sources": _sources(c),
+        "technology": _technology(c),
         "terms": [_term(t, c, sigma) for t in c.terms],
         "unassessed": [_unassessed(t, c) for t in c.terms if not t.given],
         "remarks": _remarks(c, sigma),
     }
+
+
+def _technology(c: CandidateResult) -> dict[str, str | None]:
+    """{gyro, accel}: the technology of the candidate's gyros and accelerometers, from its own
+    datasheets (null where a sheet does not say or there is none)."""
+    from gyroreq.inputs.datasheet import datasheet_technology
+
+    tech: dict[str, str] = {}
+    for group in ("gyro", "accel"):
+        sheet = c.candidate.sheet_for(group)
+        if sheet is not None and group in (found := datasheet_technology(sheet)):
+            tech[group] = found[group]
+    return technology_document(tech)
 
 
 def _sources(c: CandidateResult) -> list[dict[str, Any]]:
@@ -169,6 +191,7 @@ def _term(t: TermAssessment, c: CandidateResult, sigma: float) -> dict[str, Any]
         "si_unit": term.si_unit,
         "value": _in(t.id, t.value_si, unit) if t.given else None,
         "unit": unit,
+        "unit_display": display(unit),
         "azimuth_error_arcmin": None if c.impossible else azimuth_arcmin(t.azimuth_errors[c.binding]),
         "share": t.share,
         "tolerance": _in(t.id, t.tolerance_si, unit),
@@ -184,7 +207,7 @@ def _unassessed(t: TermAssessment, c: CandidateResult) -> dict[str, Any]:
     """What a term the datasheets do not state would have to be."""
     unit = _unit(t.id)
     alone = c.alone_tolerance(t.id)
-    out = {"id": t.id, "unit": unit,
+    out = {"id": t.id, "unit": unit, "unit_display": display(unit),
            "balanced_tolerance": _in(t.id, t.tolerance_si, unit),
            "alone_tolerance": _in(t.id, alone, unit) if c.budget_left > 0 else None,
            "budget_left_arcmin": c.budget_left / ARCMIN}
@@ -229,8 +252,9 @@ def _conversion_remarks(v: DatasheetValue, level: str, sigma: float) -> list[str
         factor = f" × {v.factor:.4g}" if v.factor != 1.0 else ""
         out.append(f"{v.term_id}: given as {v.kind}{factor} ({conv.meaning}).")
     if sigma_label(v.level) != level:
-        out.append(f"{v.term_id}: converted from {sigma_label(v.level)} to {level} "
-                   f"(× {v.at_level(sigma) / v.term_si:.4g}).")
+        # a published 0 converts to 0 whatever the factor (and 0/0 is no factor to print)
+        factor = f" (× {v.at_level(sigma) / v.term_si:.4g})" if v.term_si != 0 else ""
+        out.append(f"{v.term_id}: converted from {sigma_label(v.level)} to {level}{factor}.")
     if v.band_hz is not None:
         out.append(f"{v.term_id}: a density measured in {v.band_hz[0]:g}–{v.band_hz[1]:g} Hz, "
                    f"taken as white noise; it is not the Allan random-walk coefficient.")

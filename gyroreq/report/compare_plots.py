@@ -38,13 +38,19 @@ def _label(candidate: dict[str, Any], width: int = 34) -> str:
 def totals_bars(document: dict[str, Any], tr: Callable[..., str]) -> str:
     """Horizontal bars of each candidate's total ΔA (log scale) against the requirement."""
     from gyroreq.numbers import format_number
-    from gyroreq.report.plots import STYLE, figure_svg, pyplot
+    from gyroreq.report.plots import STYLE, figure_svg, lang_of, localize_svg, pyplot
 
     plt = pyplot()
     from matplotlib.patches import Patch
     cands = [c for c in document["candidates"] if c["total_arcmin"] is not None]  # not the impossible
     target = document["requirement"]["azimuth_arcmin"]
-    combine = document["requirement"]["combine"].upper()
+    lang = lang_of(tr)
+    combine_of = getattr(tr, "combine", None)
+    level_of = getattr(tr, "level", None)
+    combine = (combine_of(document["requirement"]["combine"]) if callable(combine_of)
+               else document["requirement"]["combine"].upper())
+    level = (level_of(document["statistical_level"]) if callable(level_of)
+             else document["statistical_level"])
     totals = [c["total_arcmin"] for c in cands]
     several = len(document["scenarios"]) > 1
     points = [s["total_arcmin"] for c in cands for s in c["scenarios"]] if several else []
@@ -59,7 +65,7 @@ def totals_bars(document: dict[str, Any], tr: Callable[..., str]) -> str:
                        color=[MET if c["met"] else NOT_MET for c in cands])
         for bar, c in zip(bars, cands, strict=True):
             prefix = "≥ " if c["missing_terms"] else ""
-            ax.annotate(f"{prefix}{format_number(c['total_arcmin'])}′",
+            ax.annotate(f"{prefix}{format_number(c['total_arcmin'], lang=lang)}′",
                         (bar.get_x() + bar.get_width(), bar.get_y() + bar.get_height() / 2),
                         xytext=(2, 0), textcoords="offset points", va="center", fontsize=8,
                         zorder=5, bbox={"boxstyle": "square,pad=0.1", "facecolor": "white",
@@ -71,9 +77,10 @@ def totals_bars(document: dict[str, Any], tr: Callable[..., str]) -> str:
                 xs = [c["scenarios"][k]["total_arcmin"] for c in cands]
                 handles.append(ax.scatter(xs, ys, marker=marker, s=20, color="white",
                                           edgecolors="black", linewidths=0.8, zorder=3,
-                                          label=plain(scn["name"])))
+                                          label=plain(tr.scenario(scn["name"])
+                                                      if hasattr(tr, "scenario") else scn["name"])))
         line = ax.axvline(target, color=REQUIREMENT, ls="--", lw=1.2, zorder=4,
-                          label=tr("plot_requirement", target=format_number(target)))
+                          label=tr("plot_requirement", target=format_number(target, lang=lang)))
         handles.insert(0, line)
         ax.set_xscale("log")
         ax.set_xlim(left, right)
@@ -81,8 +88,8 @@ def totals_bars(document: dict[str, Any], tr: Callable[..., str]) -> str:
         ax.set_ylim(len(cands) - 0.4, -0.6)  # rank 1 on top
         ax.grid(True, axis="x", which="major", alpha=0.3)
         ax.set_axisbelow(True)
-        ax.set_xlabel(tr("plot_delta_a", level=f"{document['statistical_level']}, {combine}"))
+        ax.set_xlabel(tr("plot_delta_a", level=f"{level}, {combine}"))
         ax.legend(handles=handles, loc="upper right", fontsize=8, framealpha=0.95)
         for side in ("top", "right"):
             ax.spines[side].set_visible(False)
-        return figure_svg(fig)
+        return localize_svg(figure_svg(fig), tr)

@@ -8,16 +8,24 @@ given in ``statistical_level``.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any, Protocol
 
 from gyroreq import __version__
 from gyroreq.numbers import ARCMIN
+from gyroreq.report.i18n import Translator
+from gyroreq.report.unit_text import display
 from gyroreq.terms import TERM_BY_ID
 
 if TYPE_CHECKING:
     from gyroreq.analyses.budget import BudgetResult
     from gyroreq.model import ModelOptions, OperatingPoint
     from gyroreq.model.procedure import Procedure
+
+
+ENGLISH = Translator("en")
+"""The documents' remarks are written in English from the sentences of the tables
+(:mod:`gyroreq.report.i18n`), which the human-readable reports translate back by key."""
 
 
 class HasOperatingPoint(Protocol):
@@ -135,6 +143,7 @@ def budget_document(result: BudgetResult) -> dict[str, Any]:
             "given": t.given,
             "value": t.value,
             "unit": t.unit,
+            "unit_display": display(t.unit),
             "sigma_given": t.sigma_given,
             "value_si": t.value_si,
             "si_unit": TERM_BY_ID[t.id].si_unit,
@@ -151,10 +160,10 @@ def budget_document(result: BudgetResult) -> dict[str, Any]:
             "bound_arcmin": None if impossible or term_impossible else azimuth_arcmin(t.bound_error),
         })
         if not t.given:
-            remarks.append(f"{t.id} was not given: counted as zero.")
+            remarks.append(ENGLISH("s_not_given", id=t.id))
         elif t.sigma_given is not None and sigma_label(t.sigma_given) != level:
-            remarks.append(f"{t.id} was given at {sigma_label(t.sigma_given)}; "
-                           f"converted to {level}.")
+            remarks.append(ENGLISH("s_given_at", id=t.id, level=sigma_label(t.sigma_given),
+                                   level2=level))
     requirement = None
     if req is not None:
         requirement = {
@@ -180,6 +189,7 @@ def budget_document(result: BudgetResult) -> dict[str, Any]:
         "name": result.name,
         "notes": result.notes,
         "file": result.file,
+        "technology": technology_document(result.technology),
         "statistical_level": level,
         "operating_point": operating_point_document(result),
         "terms": terms,
@@ -198,6 +208,13 @@ def budget_document(result: BudgetResult) -> dict[str, Any]:
     }
 
 
+def technology_document(technology: Mapping[str, str] | None) -> dict[str, str | None]:
+    """``technology`` {gyro, accel}: the sensors' technology (RLG, FOG, MEMS, …; null where
+    the spec or datasheet does not say), for the group labels of the reports."""
+    tech = technology or {}
+    return {"gyro": tech.get("gyro"), "accel": tech.get("accel")}
+
+
 def attach_reference(document: dict[str, Any], reference: dict[str, Any] | None) -> None:
     """Add the published values to reproduce: per term ``published`` {text, arcmin,
     upper_bound, tolerance_arcmin, reproduced} (null where none), and top-level
@@ -205,5 +222,8 @@ def attach_reference(document: dict[str, Any], reference: dict[str, Any] | None)
     if reference is None:
         return
     for term in document["terms"]:
-        term["published"] = reference["terms"].get(term["id"])
+        published = reference["terms"].get(term["id"])
+        if published is not None and "unit" in published:
+            published = {**published, "unit_display": display(published["unit"])}
+        term["published"] = published
     document["reference"] = {k: v for k, v in reference.items() if k != "terms"}

@@ -6,7 +6,13 @@ English. Russian term names follow Davydov & Dudko (2017), Table 1.
 
 from __future__ import annotations
 
+import re
+from collections.abc import Mapping
+from functools import cache, lru_cache
 from typing import Any
+
+from gyroreq.numbers import format_number, localize
+from gyroreq.report.unit_text import quantity, unit_text
 
 LANGUAGES = ("en", "ru", "uk")
 
@@ -21,6 +27,8 @@ _TERM_NAMES: dict[str, dict[str, str]] = {
         "g_sensitivity": "g-dependent bias",
         "rate_random_walk": "rate random walk",
         "velocity_random_walk": "velocity random walk",
+        "angle_error": "indexing angle error",
+        "repeatability": "bias change across a turn",
     },
     "ru": {
         "bias_repeatability": "невоспроизводимость нуля",
@@ -32,6 +40,8 @@ _TERM_NAMES: dict[str, dict[str, str]] = {
         "g_sensitivity": "дрейф, зависящий от перегрузки",
         "rate_random_walk": "случайное блуждание дрейфа",
         "velocity_random_walk": "случайное блуждание скорости",
+        "angle_error": "погрешность угла поворота",
+        "repeatability": "изменение смещения нуля при повороте",
     },
     "uk": {
         "bias_repeatability": "невідтворюваність нуля",
@@ -43,6 +53,8 @@ _TERM_NAMES: dict[str, dict[str, str]] = {
         "g_sensitivity": "дрейф, залежний від перевантаження",
         "rate_random_walk": "випадкове блукання дрейфу",
         "velocity_random_walk": "випадкове блукання швидкості",
+        "angle_error": "похибка кута повороту",
+        "repeatability": "зміна зміщення нуля під час повороту",
     },
 }
 
@@ -53,7 +65,7 @@ _MESSAGES: dict[str, dict[str, str]] = {
                        "ΔA in arcmin at {level}."),
         "plot_total": "total (RSS)",
         "plot_target": "target {target}′",
-        "plot_delta_a": "ΔA, arcmin ({level})",
+        "plot_delta_a": "ΔA, ′ ({level})",
         "reference_title": "Published values",
         "reference_summary": ("the model reproduces {reproduced} of {compared} rows within their "
                               "printed rounding"),
@@ -176,7 +188,7 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "plot_time": "ΔA against alignment time: total and noise terms",
         "plot_latitude": "ΔA against latitude",
         "axis_time": "alignment time T, s",
-        "axis_latitude": "latitude φ, deg",
+        "axis_latitude": "latitude φ, °",
         "overspecified": "over-specified more than 10×",
         "tolerance": "Balanced tolerance",
         "ratio": "Ratio tolerance/value",
@@ -269,8 +281,8 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "best_col": "Лучшая",
         "plot_positions": "процедура {name}",
         "axis_dwell": "время осреднения в положении, с",
-        "plot_waterfall": "Накопление RSS по составляющим, от наибольшей, до итога в сравнении с требованием",
-        "plot_cumulative_rss": "накопленная RSS ΔA, ′ ({level})",
+        "plot_waterfall": "Накопление СКО по составляющим, от наибольшей, до итога в сравнении с требованием",
+        "plot_cumulative_rss": "накопленное СКО ΔA, ′ ({level})",
         "plot_ratios": "Сбалансированный допуск / значение ТЗ по составляющим (правее 1×: жёстче, чем нужно для баланса; правее 10×: завышено)",
         "plot_ratio_one": "1× (баланс)",
         "plot_ratio_limit": "{limit}× (завышено)",
@@ -278,8 +290,8 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "sweep_left_out": "Составляющие без столбца",
         "sweep_left_zero": "нулевые во всём диапазоне",
         "sweep_left_small": "меньше 1 % пика наибольшей составляющей (пик {peak}′)",
-        "plot_procedures": "Суммарная ΔA (RSS) в зависимости от времени осреднения в положении для 1, 2 и 4 положений",
-        "procedure_many": "{n} положения ({angles}), поворотов {turns} по {index} с, осреднение {dwell} с в каждом",
+        "plot_procedures": "Суммарная ΔA (СКО) в зависимости от времени осреднения в положении для 1, 2 и 4 положений",
+        "procedure_many": "{n} положения ({angles}), поворотов {turns} по {index} с, осреднение {dwell} с в каждом",
         "max_tilt": "Наклон не более θ",
         "heading": "Курс",
         "heading_worst": "наихудший (ψ' = 45°)",
@@ -293,9 +305,9 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "in_run_weight": "Вес смещения нуля в запуске w",
         "delta_a_sigma": "по СКО, ′",
         "delta_a_bound": "граница, ′",
-        "reading_sigma": "оценка по СКО: каждая погрешность по каждой оси — независимая центрированная величина с её СКО (RSS по осям, квантование μ/√6), итоги RSS",
+        "reading_sigma": "оценка по СКО: каждая погрешность по каждой оси — независимая центрированная величина с её СКО (СКО по осям, квантование μ/√6), итоги — СКО",
         "reading_bound": "граница: наихудшие знаки (Σ|·| по осям, один импульс), итоги — линейная сумма; граница, построенная из значений 1σ",
-        "reading_paper": "соглашение статьи (её формулы, коэффициент квантования √2; итоги RSS)",
+        "reading_paper": "соглашение статьи (её формулы, коэффициент квантования √2; итоги — СКО)",
         "reading_is": "Требование проверяется по оценке: {reading}.",
         "overrides_note": "{overrides} заменяют правила оценки «{statistic}».",
         "other_readings": "Столбцы «по СКО» и «граница» дают другие оценки.",
@@ -361,15 +373,15 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "allocation": "Согласованное распределение",
         "allocation_failed": "Распределение не вычислено:",
         "allocation_failed_shown": "Отчёт содержит только прямой бюджет ошибок; согласованные допуски вычислить не удалось (код выхода {code}).",
-        "allocation_summary": "Решение {method}, критерий `{objective}`: суммарная ошибка при допусках "
+        "allocation_summary": "Решение {method}, критерий «{objective}»: суммарная ошибка при допусках "
                               "{total}′ ({combine}, {level}); теневая цена бюджета {price} (∂Σw·log "
                               "x/∂log требования).",
         "scenario": "Вариант условий",
         "scenario_total": "Итого при допусках, ′",
         "binding_scenario": "определяющий",
         "readiness": "Время готовности",
-        "readiness_found": "Датчики ТЗ обеспечивают ΔA ≤ {target}′ ({combine}) начиная с T = {time} с "
-                           "({minutes} мин); при T → ∞ ΔA → {limit}′.",
+        "readiness_found": "Датчики ТЗ обеспечивают ΔA ≤ {target}′ ({combine}) начиная с T = {time} с "
+                           "({minutes} мин); при T → ∞ ΔA → {limit}′.",
         "readiness_none": "Ни при каком времени осреднения ΔA ≤ {target}′ ({combine}) не достигается: "
                           "неусредняемые погрешности сами дают {limit}′.",
         "alignment_time_col": "T, с",
@@ -381,7 +393,7 @@ _MESSAGES: dict[str, dict[str, str]] = {
                         "уровень {level}; итоги — СКО и арифметическая сумма, вывод — по "
                         "комбинации требования ({combine}). Значение вводится в указанных "
                         "единицах и на указанном уровне; незаданная погрешность начинается с 0. "
-                        "Расчёт выполняется в этой странице: проверка применимости и "
+                        "Расчёт выполняется на этой странице: проверка применимости и "
                         "распределение допусков не пересчитываются."),
         "whatif_value": "Значение (что если)",
         "whatif_unit": "Единицы",
@@ -440,8 +452,8 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "best_col": "Найкраща",
         "plot_positions": "процедура {name}",
         "axis_dwell": "час осереднення в положенні, с",
-        "plot_waterfall": "Накопичення RSS за складовими, від найбільшої, до підсумку порівняно з вимогою",
-        "plot_cumulative_rss": "накопичена RSS ΔA, ′ ({level})",
+        "plot_waterfall": "Накопичення СКВ за складовими, від найбільшої, до підсумку порівняно з вимогою",
+        "plot_cumulative_rss": "накопичене СКВ ΔA, ′ ({level})",
         "plot_ratios": "Збалансований допуск / значення ТЗ за складовими (правіше 1×: жорсткіше, ніж потрібно для балансу; правіше 10×: завищено)",
         "plot_ratio_one": "1× (баланс)",
         "plot_ratio_limit": "{limit}× (завищено)",
@@ -449,8 +461,8 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "sweep_left_out": "Складові без стовпця",
         "sweep_left_zero": "нульові в усьому діапазоні",
         "sweep_left_small": "менше 1 % піку найбільшої складової (пік {peak}′)",
-        "plot_procedures": "Сумарна ΔA (RSS) залежно від часу осереднення в положенні для 1, 2 і 4 положень",
-        "procedure_many": "{n} положення ({angles}), поворотів {turns} по {index} с, осереднення {dwell} с у кожному",
+        "plot_procedures": "Сумарна ΔA (СКВ) залежно від часу осереднення в положенні для 1, 2 і 4 положень",
+        "procedure_many": "{n} положення ({angles}), поворотів {turns} по {index} с, осереднення {dwell} с у кожному",
         "max_tilt": "Нахил не більше θ",
         "heading": "Курс",
         "heading_worst": "найгірший (ψ' = 45°)",
@@ -464,9 +476,9 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "in_run_weight": "Вага зміщення нуля в запуску w",
         "delta_a_sigma": "за СКВ, ′",
         "delta_a_bound": "межа, ′",
-        "reading_sigma": "оцінка за СКВ: кожна похибка по кожній осі — незалежна центрована величина з її СКВ (RSS по осях, квантування μ/√6), підсумки RSS",
+        "reading_sigma": "оцінка за СКВ: кожна похибка по кожній осі — незалежна центрована величина з її СКВ (СКВ по осях, квантування μ/√6), підсумки — СКВ",
         "reading_bound": "межа: найгірші знаки (Σ|·| по осях, один імпульс), підсумки — лінійна сума; межа, побудована зі значень 1σ",
-        "reading_paper": "угода статті (її формули, коефіцієнт квантування √2; підсумки RSS)",
+        "reading_paper": "угода статті (її формули, коефіцієнт квантування √2; підсумки — СКВ)",
         "reading_is": "Вимогу перевіряють за оцінкою: {reading}.",
         "overrides_note": "{overrides} замінюють правила оцінки «{statistic}».",
         "other_readings": "Стовпці «за СКВ» і «межа» дають інші оцінки.",
@@ -532,15 +544,15 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "allocation": "Узгоджений розподіл",
         "allocation_failed": "Розподіл не обчислено:",
         "allocation_failed_shown": "Звіт містить лише прямий бюджет похибок; узгоджені допуски обчислити не вдалося (код виходу {code}).",
-        "allocation_summary": "Розв'язок {method}, критерій `{objective}`: сумарна похибка при допусках "
+        "allocation_summary": "Розв'язок {method}, критерій «{objective}»: сумарна похибка при допусках "
                               "{total}′ ({combine}, {level}); тіньова ціна бюджету {price} (∂Σw·log "
                               "x/∂log вимоги).",
         "scenario": "Варіант умов",
         "scenario_total": "Разом при допусках, ′",
         "binding_scenario": "визначальний",
         "readiness": "Час готовності",
-        "readiness_found": "Датчики ТЗ забезпечують ΔA ≤ {target}′ ({combine}) починаючи з T = {time} с "
-                           "({minutes} хв); при T → ∞ ΔA → {limit}′.",
+        "readiness_found": "Датчики ТЗ забезпечують ΔA ≤ {target}′ ({combine}) починаючи з T = {time} с "
+                           "({minutes} хв); при T → ∞ ΔA → {limit}′.",
         "readiness_none": "За жодного часу осереднення ΔA ≤ {target}′ ({combine}) не досягається: "
                           "неусереднювані похибки самі дають {limit}′.",
         "alignment_time_col": "T, с",
@@ -666,7 +678,7 @@ _COMPARE_MESSAGES: dict[str, dict[str, str]] = {
         "meets": "удовлетворяет",
         "does_not_meet": "не удовлетворяет",
         "the_requirement": "требованию {target}′",
-        "ready_after": "Готовность через {time} с ({minutes} мин).",
+        "ready_after": "Готовность через {time} с ({minutes} мин).",
         "ready_never": "Ни при каком времени осреднения до 10⁷ с требование не выполняется.",
         "partial_note": "Частичная оценка: вывод относится только к оценённым погрешностям.",
         "as_published": "В описании",
@@ -722,7 +734,7 @@ _COMPARE_MESSAGES: dict[str, dict[str, str]] = {
         "meets": "задовольняє",
         "does_not_meet": "не задовольняє",
         "the_requirement": "вимогу {target}′",
-        "ready_after": "Готовність через {time} с ({minutes} хв).",
+        "ready_after": "Готовність через {time} с ({minutes} хв).",
         "ready_never": "За жодного часу осереднення до 10⁷ с вимога не виконується.",
         "partial_note": "Часткова оцінка: висновок стосується лише оцінених похибок.",
         "as_published": "В описі",
@@ -741,6 +753,762 @@ for _lang, _entries in _COMPARE_MESSAGES.items():
     _MESSAGES[_lang].update(_entries)
 
 
+_REVIEW_MESSAGES: dict[str, dict[str, str]] = {
+    # Names of the values a document holds (enumerations), the sensor technology labels, the
+    # simulation and sweep pages, and the sentences the program writes into a document in
+    # English (remarks, warnings, reasons: translated by :meth:`Translator.text`). Merged into
+    # _MESSAGES.
+    "en": {
+        "combine_rss": "RSS",
+        "combine_sum": "SUM",
+        "method_exact": "exact",
+        "method_clarabel": "clarabel",
+        "objective_balanced": "balanced",
+        "objective_reciprocal-cost": "reciprocal-cost",
+        "statistic_sigma": "sigma",
+        "statistic_bound": "bound",
+        "level_bound": "bound",
+        "published_max": "max",
+        "published_typ": "typ",
+        "published_unstated": "unstated",
+        "grade_navigation": "navigation",
+        "grade_tactical": "tactical",
+        "grade_industrial": "industrial",
+        "grade_consumer": "consumer",
+        "kind_imu": "imu",
+        "kind_gyro": "gyro",
+        "kind_accelerometer": "accelerometer",
+        "tech_RLG": "RLG",
+        "tech_FOG": "FOG",
+        "tech_MEMS": "MEMS",
+        "tech_HRG": "HRG",
+        "tech_DTG": "DTG",
+        "tech_quartz": "quartz",
+        "tech_other": "other",
+        "conv_repeatability": "repeatability",
+        "conv_unqualified": "unqualified",
+        "conv_allan_minimum": "allan_minimum",
+        "conv_ieee_b": "ieee_b",
+        "conv_average_std": "average_std",
+        "conv_angle_random_walk": "angle_random_walk",
+        "conv_density_two_sided": "density_two_sided",
+        "conv_density_one_sided": "density_one_sided",
+        "conv_pulse_value": "pulse_value",
+        "conv_allan_q": "allan_q",
+        "verdict_met": "met",
+        "verdict_not_met": "not met",
+        "verdict_impossible": "impossible",
+        "verdict_not_assessed": "not assessed",
+        "verdict_undecided": "undecided",
+        "scenario_base": "base",
+        "scen_latitude": "latitude",
+        "scen_gravity": "gravity",
+        "scen_time": "time",
+        "scen_max_tilt": "max_tilt",
+        "scen_heading": "heading",
+        "scen_configuration": "configuration",
+        "scen_algorithm": "algorithm",
+        "scen_positions": "positions",
+        "scen_index_time": "index_time",
+        "scen_index_axis": "index_axis",
+        "scen_same": "same as the spec",
+        "gravity_given": "given",
+        "heading_worst_value": "worst",
+        "group_gyros_rlg": "Laser gyros (LG)",
+        "group_accels_rlg": "Accelerometers (AC)",
+        "group_gyros_tech": "Gyros ({tech})",
+        "group_accels_tech": "Accelerometers ({tech})",
+        "group_gyros_plain": "Gyros",
+        "group_accels_plain": "Accelerometers",
+        "group_indexing": "Turntable",
+        "config_three": "three-axis",
+        "config_single": "single-axis",
+        "config_sensors": "{axes}: {gyros} + {accels}",
+        "three_gyros": "three gyros",
+        "three_accels": "three accelerometers",
+        "one_gyro": "one gyro",
+        "one_accel": "one accelerometer",
+        "sensors_tech": "{sensors} ({tech})",
+        "symbol_gyro": "gyro {symbol}",
+        "symbol_accel": "accel {symbol}",
+        "symbol_indexing": "indexing {symbol}",
+        "sweep_title": "ΔA over {field}",
+        "field_site.latitude": "site.latitude",
+        "field_alignment.time": "alignment.time",
+        "field_alignment.max_tilt": "alignment.max_tilt",
+        "field_alignment.heading": "alignment.heading",
+        "diff_rss": "RSS",
+        "id_col": "Id",
+        # simulate
+        "sim_title": "time-domain simulation",
+        "sim_operating_point": "Operating point",
+        "sim_latitude": "Latitude φ",
+        "sim_time": "alignment (averaging) time T",
+        "sim_turns_included": "turns included",
+        "sim_tilt": "tilt ±{tilt} (pitch and roll signs drawn per run)",
+        "sim_heading_worst": "heading worst, simulated at A = {heading}",
+        "sim_heading": "heading ψ = {heading}",
+        "sim_simulation": "Simulation",
+        "sim_runs_line": "{runs} runs, seed {seed}, {rate} ({samples} samples per run and channel)",
+        "sim_method": "Each run draws the errors given (normal at 1σ, or uniform for a bound), integrates the true Earth rate and specific force with them, quantises the cumulative angle and velocity with the pulse values from a random initial phase, {rest}.",
+        "sim_method_turns": "turns the unit about the case z axis between dwells to the commanded angles (plus the indexing angle error of each stop), discards the samples of each turn while the drifts and bias walks run on, averages the increments of each dwell ({dwell}, its counter starting at a random phase), demodulates the dwells with the commanded angles and runs the procedure's alignment algorithm",
+        "sim_method_one": "averages the increments over T and runs the alignment algorithm",
+        "sim_azimuth_error": "Azimuth error",
+        "sim_mean": "Mean, ′",
+        "sim_max": "max",
+        "sim_simulated": "Simulated",
+        "sim_expectation": "Strict expectation for these draws",
+        "sim_analytic_rss": "Analytic, model {model}, RSS",
+        "sim_analytic_sum": "Analytic, model {model}, linear sum",
+        "sim_expectation_note": "The strict expectation is the first-order model with independent per-axis draws (RSS over the axes, the linear drift's mean ½, quantisation 1/√6 per axis), averaged over the tilt sign cases the runs meet; the {model} model's figures are the report's (worst-case sign combination over the axes), at 1σ.",
+        "sim_requirement_at_confidence": "at {p} (two-sided)",
+        "sim_requirement_at_sigma": "at {sigma}σ",
+        "sim_simulated_quantile": "Simulated {p} quantile of |ΔA|",
+        "sim_simulated_sigma": "Simulated {sigma}σ (RMS × {sigma})",
+        "sim_interval": "95 % interval [{low}, {high}] from {runs} runs",
+        "sim_verdict_met": "met",
+        "sim_verdict_not_met": "NOT met",
+        "sim_verdict_undecided": "undecided",
+        "sim_why_met": "the whole interval is within the requirement",
+        "sim_why_not_met": "the whole interval exceeds the requirement",
+        "sim_why_undecided": "the interval contains the requirement; about {runs} runs would decide it",
+        "sim_per_term": "Per term",
+        "sim_per_term_note": "One error at a time (all others zero), same seeds. Simulated: RMS of ΔA over the runs; expected: the strict expectation (quantisation with the end phase the true rate fixes); analytic: the {model} model, 1σ.",
+        "sim_col_simulated_rms": "Simulated RMS, ′ (95 % interval)",
+        "sim_col_expected": "Expected, ′",
+        "sim_col_sigma": "Analytic σ reading, ′",
+        "sim_col_bound": "Analytic bound, ′",
+        "sim_col_ratio_sigma": "Simulated/σ reading",
+        "sim_col_ratio_bound": "Simulated/bound",
+        "sim_analytic_note": "Analytic contributions ({model}, 1σ); run with `--per-term` to simulate each error alone.",
+        "sim_col_analytic": "Analytic, ′",
+        "sim_col_analytic_1s": "Analytic, ′ (1σ)",
+        "sim_col_simulated": "Simulated, ′",
+        "sim_histogram_alt": "Histogram of the simulated azimuth error",
+        "sim_histogram_alt_ns": "Histogram of the simulated azimuth error and A(t) of the noise study",
+        "sim_runs": "Runs",
+        "sim_runs_value": "{runs} (seed {seed}), {rate}, {samples} samples per run and channel",
+        "sim_signs": "signs drawn per run",
+        "sim_heading_worst_at": "worst, simulated at A = {heading}",
+        "sim_turns_detail": "simulated: {dwell} averaged per dwell, the samples of each turn discarded, the dwells demodulated with the commanded angles",
+        "sim_requirement_line": "ΔA ≤ {target} at {sigma}σ; simulated {simulated}",
+        "sim_histogram_caption": "Simulated azimuth errors of {runs} runs with the analytic ±1σ/±3σ marks.",
+        "sim_noise_caption": "A(t) of one record for the five processing methods, with the ±target band.",
+        "sim_plot_runs": "runs",
+        "sim_plot_error": "azimuth error, ′",
+        "sim_plot_strict": "strict expectation",
+        "sim_plot_model_rss": "{model} RSS",
+        "sim_plot_time": "time, s",
+        "sim_plot_a": "A(t) − A, ′",
+        "model_name_paper": "paper",
+        "model_name_strict": "strict",
+        "sim_plot_simulated": "simulated, {runs} runs",
+        "sim_plot_title": "{name}: azimuth error",
+        "plot_group_gyro": "gyro",
+        "plot_group_accel": "accel",
+        "plot_group_indexing": "indexing",
+        "ns_title": "LG noise study",
+        "ns_title_paper": "LG noise study (the paper's «Погрешности ЛГ – случайные функции времени»)",
+        "ns_setup": "A level unit, {rate} LG output with read-out noise of amplitude (3σ) {amplitude} per sample, pulse μ = {pulse}, in-run bias drifting to {bias} over the {duration} record; {records} records. Each method estimates the rate at every second from the data on [0, t]. δA = 3σ of A(t) across records and mean A (error from the true heading) at t = {at}; readiness = the time after which δA stays ≤ {target}. Smoothing: moving average of {samples} samples ({smoothing}); clipping: {clip} readings replaced by the mean.",
+        "ns_setup_short": "{rate} LG output, read-out noise amplitude (3σ) {amplitude} per sample; {records} records; δA = 3σ of A(t) across records at t = {at}; readiness: δA stays ≤ {target}.",
+        "ns_scenario_head": "R = {rw}; read-out σ = {readout}, measured output amplitude {amplitude}",
+        "ns_method": "Method",
+        "ns_delta_at": "δA at {t}, ′",
+        "ns_mean_a": "Mean A, ′",
+        "ns_readiness": "Readiness, s",
+        "ns_not_reached": "not reached",
+        "ns_gain": "Raw against smoothing + averaging: δA ratio {gain}",
+        "ns_gain_time": ", readiness-time ratio {gain}",
+        "ns_paper_head": "Against the paper.",
+        "ns_paper": "The paper reports δA = {raw} → {smoothed} ({ratio}×) with the mean kept ({raw_mean} → {smoothed_mean}) and a readiness time cut by an order of magnitude; no gain from decimation; clipping lowering δA to {clipped} but moving the mean to {clipped_mean}; the least-squares fit leaving δA ({ls}) and moving the mean ({ls_mean}). Why the simulation comes out as it does:",
+        "ns_why_integrates": "An LG integrates: its output is a pulse count, so the average of the increments over [0, t] is the count difference over t. A white read-out (angle) noise therefore enters the raw average only through its two end points, as √2·σ/t; a white *rate* noise (random walk R) as R/√t.",
+        "ns_why_decimation": "**Decimation** (reading the counter at 1 Hz) keeps the end points, hence changes nothing: identical to raw here, \"practically no result\" in the paper.",
+        "ns_why_smoothing": "**Smoothing + moving average** weights the increments by a trapezoid: the read-out noise at each end is averaged over M samples, its contribution falls by up to √M = {gain} (less where the quantisation of a nearly constant angle is not white), and a linear filter keeps the mean. It cannot reduce a white rate noise, for which the plain mean is already optimal: where the random walk dominates, smoothing gains nothing. The paper's {ratio}× and \"order of magnitude\" fit a read-out-dominated LG; its smoothing length, averaging window, latitude and the split of its noise into read-out and random walk are not stated, so only the trend, not the figures, can be reproduced.",
+        "ns_why_clipping": "**Clipping** single readings breaks the pairs of opposite increments a read-out noise makes (a reading high because the angle read high is followed by one low): each replaced reading leaves half a pair in the sum, so the error grows instead of falling. The paper's lower δA after clipping is not reproduced with a read-out noise; a mean shift is.",
+        "ns_why_least_squares": "**The least-squares line** evaluated at the current time weights the end samples most: the noise does not fall (it grows about 2×) and a drifting bias is extrapolated, moving the mean, as in the paper.",
+        "ns_paper_short": "The paper: δA {raw} → {smoothed} with smoothing + averaging, readiness time cut by an order of magnitude.",
+        "s_ns_raw": "raw averaging",
+        "s_ns_decimated": "decimation {num} Hz → 1 Hz",
+        "s_ns_clipped": "clipping the tails",
+        "s_ns_least_squares": "linear least-squares fit",
+        "s_ns_smoothed": "smoothing + moving average",
+        # sentences the program writes into documents (matched by Translator.text)
+        "s_not_given": "{id} was not given: counted as zero.",
+        "s_given_at": "{id} was given at {level}; converted to {level2}.",
+        "s_characteristic": "{id} is a characteristic, simulated as written ({num} {unit}), not as a {level} value.",
+        "s_heading_worst": "Heading 'worst' is simulated at A = 45° (ψ' = 45°).",
+        "s_turned": "The unit is turned between dwells ({procedure}): one record of {num} s from turn-on, {num2} s averaged per dwell, the samples of each turn discarded, the dwells demodulated with the commanded angles.",
+        "s_in_run_law": "The in-run bias is simulated by its law '{law}' (w = {num}), not at the model's in_run_weight {num2}.",
+        "s_procedure_one": "1 position",
+        "s_procedure_many": "{num} positions ({angles})",
+        "s_procedure_many_turn": "{num} positions ({angles}), {num2} s per turn",
+        "s_against": "{name} against {name2}",
+        "s_sensor_values": "Sensor values from the datasheet {file} ({name}).",
+        "s_sensor_values_plain": "Sensor values from the datasheet {file}.",
+        "s_gravity_normal": "WGS-84 normal gravity (Somigliana, ellipsoid surface)",
+        "s_paper_one_position": "form: paper models one position",
+        "s_first_order": "first order does not hold: {text}",
+        "s_first_order_term": "{id} (exact/first order {num})",
+        "s_first_order_total": "the worst-sign total {num}° exceeds 5°",
+        "s_first_order_ratio": "the worst-sign total (exact/first order {num})",
+        "s_impossible_term": "gyrocompassing impossible: {id} = {num} {unit} gives a horizontal-rate error of {num2} °/h ≥ horizontal Earth rate {num3} °/h at {num4}°",
+        "s_impossible_term_plain": "gyrocompassing impossible: {id} gives a horizontal-rate error of {num2} °/h ≥ horizontal Earth rate {num3} °/h at {num4}°",
+        "s_impossible_total": "gyrocompassing impossible: the errors together give a horizontal-rate error of {num2} °/h ≥ horizontal Earth rate {num3} °/h at {num4}°",
+        "s_ceilings": "The ceilings of {ids} bind: with every free term at its ceiling the allocation's total is {num}′, so the target {num2}′ is met with a margin of {num3}′.",
+        "s_held_zero": "{id} is neither free nor given: it is held at zero in the allocation.",
+        "s_range_requirement": "Requirement {form} over latitudes {num}° to {num2}°: the tolerances hold at every latitude of the range ({num3} grid latitudes as constraints, checked on a 0.1° grid around the largest: worst total/requirement {num4}); the allocation binds at φ = {num5}°.",
+        "s_range_shown_closest": "The budget is shown at φ = {num}°, where the spec's sensors come closest to the requirement (requirement there {num2}′).",
+        "s_range_shown_binding": "The budget is shown at the binding latitude φ = {num}° (requirement there {num2}′).",
+        "s_sec_form": "{num}′ · sec φ",
+        "s_tolerances_method": "the spec's {objective} allocation ({method} path, {num} scenario)",
+        "s_tolerances_method_many": "the spec's {objective} allocation ({method} path, {num} scenarios)",
+        "s_published_as": "{ids}: published as '{level}', read as {level2} (the datasheet's sigma_map).",
+        "s_no_gyro_terms": "No gyro terms: the candidate's datasheet has no gyros; combine it with another datasheet (--gyro GYRO.yaml --accel ACCEL.yaml).",
+        "s_no_accel_terms": "No accelerometer terms: the candidate's datasheet has no accelerometers; combine it with another datasheet (--gyro GYRO.yaml --accel ACCEL.yaml).",
+        "s_not_assessed_left": "{num} term(s) not assessed; the verdict holds for the assessed terms only, which leave {num2}′ of the budget for them together.",
+        "s_not_assessed_none": "{num} term(s) not assessed; the assessed terms already use the whole budget.",
+        "s_given_as": "{id}: given as {kind} × {num} ({text}).",
+        "s_given_as_plain": "{id}: given as {kind} ({text}).",
+        "s_converted": "{id}: converted from {level} to {level2} (× {num}).",
+        "s_converted_plain": "{id}: converted from {level} to {level2}.",
+        "s_band": "{id}: a density measured in {num}–{num2} Hz, taken as white noise; it is not the Allan random-walk coefficient.",
+        "s_as_stated": "{id}: as stated: {data}.",
+        "s_assumption": "{id}: assumption: {data}.",
+        "s_not_stated": "{id} not stated: not assessed.",
+        "s_no_gyro_sheet": "{id}: no gyro datasheet.",
+        "s_no_accel_sheet": "{id}: no accelerometer datasheet.",
+        "s_in_run_not_repeatability": "The in-run bias stability the datasheet gives is not run-to-run repeatability.",
+        "s_balanced_tolerance": "Balanced tolerance {qty}.",
+        "s_balanced_tolerance_alone": "Balanced tolerance {qty}; alone it could take at most {qty2}.",
+        "s_density_check": "{file}: other: '{name}' ({data}) is {num}× the angle random walk as a two-sided density and {num2}× as a one-sided one: more than 10 % apart either way",
+        "s_noise_with_rw": "with the spec's random walk",
+        "s_noise_readout": "read-out noise only",
+        "conv_meaning_repeatability": "run-to-run (turn-on to turn-on) bias repeatability: the model's term itself",
+        "conv_meaning_unqualified": "a bias figure the datasheet does not qualify as run-to-run or in-run; assessed as the run-to-run bias, the term static gyrocompassing is most sensitive to (stated as an assumption in the comparison)",
+        "conv_meaning_allan_minimum": "minimum of the Allan deviation curve (most datasheets' 'bias instability'); B = σ_min / 0.6643 = 1.505 σ_min",
+        "conv_meaning_ieee_b": "the IEEE Std 952 bias-instability coefficient B itself",
+        "conv_meaning_average_std": "standard deviation of τ-second averages over a run (tau required); taken as the 1σ in-run bias change δω directly",
+        "conv_meaning_angle_random_walk": "angle-random-walk coefficient N (e.g. deg/√h; the Allan deviation's −½ slope read at τ = 1 in the unit's time): the model's term itself",
+        "conv_meaning_density_two_sided": "two-sided white rate-noise density (e.g. deg/s/√Hz): equal to N",
+        "conv_meaning_density_one_sided": "one-sided rate-noise density (a spectrum analyser's): × 1/√2 to N",
+        "conv_meaning_pulse_value": "the weight of one output pulse (angle or velocity increment): the model's term itself",
+        "conv_meaning_allan_q": "the Allan quantisation-noise coefficient Q (σ = √3·Q/τ, IEEE Std 952 Annex C) of a pulse output: μ = √12·Q = 3.464 Q (assumes the noise is the pulse rounding, uniform over one pulse)",
+    },
+    "ru": {
+        "combine_rss": "СКО",
+        "combine_sum": "сумма",
+        "method_exact": "точное (в замкнутой форме)",
+        "method_clarabel": "численное (Clarabel)",
+        "objective_balanced": "сбалансированный",
+        "objective_reciprocal-cost": "обратная стоимость",
+        "statistic_sigma": "по СКО",
+        "statistic_bound": "граница",
+        "level_bound": "граница",
+        "published_max": "макс.",
+        "published_typ": "тип.",
+        "published_unstated": "уровень не указан",
+        "grade_navigation": "навигационный",
+        "grade_tactical": "тактический",
+        "grade_industrial": "промышленный",
+        "grade_consumer": "бытовой",
+        "kind_imu": "инерциальный блок",
+        "kind_gyro": "гироскоп",
+        "kind_accelerometer": "акселерометр",
+        "tech_RLG": "ЛГ",
+        "tech_FOG": "ВОГ",
+        "tech_MEMS": "МЭМС",
+        "tech_HRG": "ВТГ",
+        "tech_DTG": "ДНГ",
+        "tech_quartz": "кварцевые",
+        "tech_other": "другая",
+        "conv_repeatability": "невоспроизводимость",
+        "conv_unqualified": "без уточнения",
+        "conv_allan_minimum": "минимум девиации Аллана",
+        "conv_ieee_b": "коэффициент B (IEEE 952)",
+        "conv_average_std": "СКО средних за τ",
+        "conv_angle_random_walk": "коэффициент случайного ухода",
+        "conv_density_two_sided": "двусторонняя плотность шума",
+        "conv_density_one_sided": "односторонняя плотность шума",
+        "conv_pulse_value": "цена импульса",
+        "conv_allan_q": "коэффициент Q Аллана",
+        "verdict_met": "выполнено",
+        "verdict_not_met": "не выполнено",
+        "verdict_impossible": "невозможно",
+        "verdict_not_assessed": "не оценено",
+        "verdict_undecided": "не решено",
+        "scenario_base": "основной",
+        "scen_latitude": "широта",
+        "scen_gravity": "сила тяжести",
+        "scen_time": "время",
+        "scen_max_tilt": "наклон",
+        "scen_heading": "курс",
+        "scen_configuration": "состав",
+        "scen_algorithm": "алгоритм",
+        "scen_positions": "положения",
+        "scen_index_time": "время поворота",
+        "scen_index_axis": "ось поворота",
+        "scen_same": "как в ТЗ",
+        "gravity_given": "задано",
+        "heading_worst_value": "наихудший",
+        "group_gyros_rlg": "Лазерные гироскопы (ЛГ)",
+        "group_accels_rlg": "Акселерометры (АК)",
+        "group_gyros_tech": "Гироскопы ({tech})",
+        "group_accels_tech": "Акселерометры ({tech})",
+        "group_gyros_plain": "Гироскопы",
+        "group_accels_plain": "Акселерометры",
+        "group_indexing": "Поворотное устройство",
+        "config_three": "трёхосный",
+        "config_single": "одноосный",
+        "config_sensors": "{axes}: {gyros} + {accels}",
+        "three_gyros": "три гироскопа",
+        "three_accels": "три акселерометра",
+        "one_gyro": "один гироскоп",
+        "one_accel": "один акселерометр",
+        "sensors_tech": "{sensors} ({tech})",
+        "symbol_gyro": "гироскоп {symbol}",
+        "symbol_accel": "акселерометр {symbol}",
+        "symbol_indexing": "поворот {symbol}",
+        "sweep_title": "ΔA в зависимости от параметра {field}",
+        "field_site.latitude": "«широта»",
+        "field_alignment.time": "«время выставки»",
+        "field_alignment.max_tilt": "«наклон»",
+        "field_alignment.heading": "«курс»",
+        "diff_rss": "СКО",
+        "id_col": "Код",
+        "sim_title": "моделирование во временной области",
+        "sim_operating_point": "Условия",
+        "sim_latitude": "Широта φ",
+        "sim_time": "время осреднения T",
+        "sim_turns_included": "включая повороты",
+        "sim_tilt": "наклон ±{tilt} (знаки тангажа и крена разыгрываются в каждом опыте)",
+        "sim_heading_worst": "курс наихудший, моделируется при A = {heading}",
+        "sim_heading": "курс ψ = {heading}",
+        "sim_simulation": "Моделирование",
+        "sim_runs_line": "опытов: {runs}, начальное число {seed}, {rate} ({samples} отсчётов на опыт и канал)",
+        "sim_method": "В каждом опыте разыгрываются заданные погрешности (нормально на уровне 1σ или равномерно для границы), с ними интегрируются истинная угловая скорость Земли и кажущееся ускорение, накопленные угол и скорость квантуются ценами импульсов со случайной начальной фазой, {rest}.",
+        "sim_method_turns": "блок поворачивается вокруг оси z корпуса между положениями на заданные углы (с погрешностью угла каждой остановки), отсчёты во время поворота отбрасываются, а дрейфы и блуждания смещений продолжаются, приращения в каждом положении осредняются ({dwell}, счётчик начинается со случайной фазы), положения демодулируются заданными углами и выполняется алгоритм выставки процедуры",
+        "sim_method_one": "приращения осредняются за T и выполняется алгоритм выставки",
+        "sim_azimuth_error": "Ошибка азимута",
+        "sim_mean": "Среднее, ′",
+        "sim_max": "макс.",
+        "sim_simulated": "Моделирование",
+        "sim_expectation": "Ожидание по строгой модели для этих розыгрышей",
+        "sim_analytic_rss": "Аналитически, модель {model}, СКО",
+        "sim_analytic_sum": "Аналитически, модель {model}, арифметическая сумма",
+        "sim_expectation_note": "Ожидание по строгой модели — модель первого порядка с независимыми розыгрышами по осям (СКО по осям, среднее линейного дрейфа ½, квантование 1/√6 по оси), осреднённая по встретившимся в опытах сочетаниям знаков наклона; значения модели {model} — значения отчёта (наихудшее сочетание знаков по осям), уровень 1σ.",
+        "sim_requirement_at_confidence": "с доверительной вероятностью {p} (двусторонней)",
+        "sim_requirement_at_sigma": "на уровне {sigma}σ",
+        "sim_simulated_quantile": "Моделированная квантиль {p} для |ΔA|",
+        "sim_simulated_sigma": "Моделированное значение {sigma}σ (СКЗ × {sigma})",
+        "sim_interval": "95-процентный интервал [{low}, {high}] по {runs} опытам",
+        "sim_verdict_met": "выполнено",
+        "sim_verdict_not_met": "НЕ выполнено",
+        "sim_verdict_undecided": "не решено",
+        "sim_why_met": "весь интервал в пределах требования",
+        "sim_why_not_met": "весь интервал превышает требование",
+        "sim_why_undecided": "интервал содержит требование; решат примерно {runs} опытов",
+        "sim_per_term": "По составляющим",
+        "sim_per_term_note": "По одной погрешности (остальные нулевые), те же начальные числа. Моделирование: СКЗ ΔA по опытам; ожидание: по строгой модели (квантование с конечной фазой, которую задаёт истинная скорость); аналитически: модель {model}, 1σ.",
+        "sim_col_simulated_rms": "СКЗ моделирования, ′ (95-процентный интервал)",
+        "sim_col_expected": "Ожидание, ′",
+        "sim_col_sigma": "Аналитически, по СКО, ′",
+        "sim_col_bound": "Аналитически, граница, ′",
+        "sim_col_ratio_sigma": "Моделирование / по СКО",
+        "sim_col_ratio_bound": "Моделирование / граница",
+        "sim_analytic_note": "Аналитические вклады ({model}, 1σ); чтобы моделировать каждую погрешность отдельно, запустите с `--per-term`.",
+        "sim_col_analytic": "Аналитически, ′",
+        "sim_col_analytic_1s": "Аналитически, ′ (1σ)",
+        "sim_col_simulated": "Моделирование, ′",
+        "sim_histogram_alt": "Гистограмма моделированной ошибки азимута",
+        "sim_histogram_alt_ns": "Гистограмма моделированной ошибки азимута и A(t) исследования шума",
+        "sim_runs": "Опыты",
+        "sim_runs_value": "{runs} (начальное число {seed}), {rate}, {samples} отсчётов на опыт и канал",
+        "sim_signs": "знаки разыгрываются в каждом опыте",
+        "sim_heading_worst_at": "наихудший, моделируется при A = {heading}",
+        "sim_turns_detail": "моделирование: осреднение {dwell} в каждом положении, отсчёты поворотов отбрасываются, положения демодулируются заданными углами",
+        "sim_requirement_line": "ΔA ≤ {target} на уровне {sigma}σ; моделирование {simulated}",
+        "sim_histogram_caption": "Моделированные ошибки азимута в {runs} опытах с аналитическими отметками ±1σ/±3σ.",
+        "sim_noise_caption": "A(t) одной записи для пяти способов обработки и полоса ±требование.",
+        "sim_plot_runs": "опыты",
+        "sim_plot_error": "ошибка азимута, угл. мин",
+        "sim_plot_strict": "ожидание по строгой модели",
+        "sim_plot_model_rss": "{model}, СКО",
+        "sim_plot_time": "время t, с",
+        "sim_plot_a": "A(t) − A, угл. мин",
+        "model_name_paper": "модель статьи",
+        "model_name_strict": "строгая модель",
+        "sim_plot_simulated": "моделирование, опытов: {runs}",
+        "sim_plot_title": "{name}: ошибка азимута",
+        "plot_group_gyro": "гироскоп",
+        "plot_group_accel": "акселерометр",
+        "plot_group_indexing": "поворот",
+        "ns_title": "Исследование шума ЛГ",
+        "ns_title_paper": "Исследование шума ЛГ (раздел статьи «Погрешности ЛГ – случайные функции времени»)",
+        "ns_setup": "Блок в горизонте, выход ЛГ {rate} с шумом съёма амплитуды (3σ) {amplitude} на отсчёт, цена импульса μ = {pulse}, смещение нуля в запуске дрейфует до {bias} за запись {duration}; записей: {records}. Каждый способ оценивает скорость в каждую секунду по данным на [0, t]. δA = 3σ A(t) по записям и среднее A (ошибка относительно истинного курса) при t = {at}; время готовности — время, после которого δA остаётся ≤ {target}. Сглаживание: скользящее среднее по {samples} отсчётам ({smoothing}); отсечение: {clip} отсчётов заменяются средним.",
+        "ns_setup_short": "Выход ЛГ {rate}, амплитуда шума съёма (3σ) {amplitude} на отсчёт; записей: {records}; δA = 3σ A(t) по записям при t = {at}; готовность: δA остаётся ≤ {target}.",
+        "ns_scenario_head": "R = {rw}; σ шума съёма = {readout}, измеренная амплитуда выхода {amplitude}",
+        "ns_method": "Способ",
+        "ns_delta_at": "δA при {t}, ′",
+        "ns_mean_a": "Среднее A, ′",
+        "ns_readiness": "Готовность, с",
+        "ns_not_reached": "не достигнута",
+        "ns_gain": "Без обработки против сглаживания с осреднением: отношение δA {gain}",
+        "ns_gain_time": ", отношение времени готовности {gain}",
+        "ns_paper_head": "Сравнение со статьёй.",
+        "ns_paper": "В статье δA = {raw} → {smoothed} ({ratio}×) при сохранении среднего ({raw_mean} → {smoothed_mean}) и сокращении времени готовности на порядок; прореживание не даёт выигрыша; отсечение снижает δA до {clipped}, но смещает среднее до {clipped_mean}; метод наименьших квадратов оставляет δA ({ls}) и смещает среднее ({ls_mean}). Почему моделирование даёт такой результат:",
+        "ns_why_integrates": "ЛГ интегрирует: его выход — счёт импульсов, поэтому среднее приращений на [0, t] — разность счёта, делённая на t. Белый шум съёма (по углу) входит в простое среднее лишь через две крайние точки, как √2·σ/t; белый шум *скорости* (случайный уход R) — как R/√t.",
+        "ns_why_decimation": "**Прореживание** (чтение счётчика с частотой 1 Гц) сохраняет крайние точки и потому ничего не меняет: здесь совпадает с обработкой без изменений, в статье — «практически не даёт результата».",
+        "ns_why_smoothing": "**Сглаживание со скользящим средним** взвешивает приращения трапецией: шум съёма на каждом конце осредняется по M отсчётам, его вклад падает вплоть до √M = {gain} раз (меньше, где квантование почти постоянного угла не белое), а линейный фильтр сохраняет среднее. Белый шум скорости он уменьшить не может — для него простое среднее уже оптимально: где преобладает случайный уход, сглаживание ничего не даёт. {ratio}× и «на порядок» в статье соответствуют ЛГ с преобладающим шумом съёма; длина сглаживания, окно осреднения, широта и разделение шума на шум съёма и случайный уход в статье не указаны, поэтому воспроизводится лишь тенденция, а не значения.",
+        "ns_why_clipping": "**Отсечение** отдельных отсчётов разрывает пары противоположных приращений, которые создаёт шум съёма (завышенный отсчёт сменяется заниженным): каждый заменённый отсчёт оставляет в сумме половину пары, и ошибка растёт, а не падает. Меньшая δA после отсечения в статье с шумом съёма не воспроизводится; смещение среднего — воспроизводится.",
+        "ns_why_least_squares": "**Прямая метода наименьших квадратов**, взятая в текущий момент, сильнее всего взвешивает крайние отсчёты: шум не падает (растёт примерно в 2 раза), а дрейфующее смещение экстраполируется и смещает среднее, как в статье.",
+        "ns_paper_short": "В статье: δA {raw} → {smoothed} при сглаживании с осреднением, время готовности сокращается на порядок.",
+        "s_ns_raw": "простое осреднение",
+        "s_ns_decimated": "прореживание {num} Гц → 1 Гц",
+        "s_ns_clipped": "отсечение выбросов",
+        "s_ns_least_squares": "линейный метод наименьших квадратов",
+        "s_ns_smoothed": "сглаживание + скользящее среднее",
+        "s_not_given": "`{id}` не задана: считается равной нулю.",
+        "s_given_at": "`{id}` задана на уровне {level}; приведена к уровню {level2}.",
+        "s_characteristic": "`{id}` — характеристика, моделируется как задана ({num} {unit}), а не как значение уровня {level}.",
+        "s_heading_worst": "Наихудший курс моделируется при A = 45° (ψ' = 45°).",
+        "s_turned": "Блок поворачивается между положениями ({procedure}): одна запись длительностью {num} с от включения, осреднение {num2} с в каждом положении, отсчёты поворотов отбрасываются, положения демодулируются заданными углами.",
+        "s_in_run_law": "Смещение нуля в запуске моделируется по закону `{law}` (w = {num}), а не с весом модели `in_run_weight` = {num2}.",
+        "s_procedure_one": "одно положение",
+        "s_procedure_many": "положений: {num} ({angles})",
+        "s_procedure_many_turn": "положений: {num} ({angles}), {num2} с на поворот",
+        "s_against": "{name} по ТЗ «{name2}»",
+        "s_sensor_values": "Значения погрешностей датчиков из технического описания {file} ({name}).",
+        "s_sensor_values_plain": "Значения погрешностей датчиков из технического описания {file}.",
+        "s_gravity_normal": "нормальная сила тяжести WGS-84 (формула Сомильяны, на поверхности эллипсоида)",
+        "s_paper_one_position": "форма `paper` описывает одно положение",
+        "s_first_order": "первое приближение неприменимо: {text}",
+        "s_first_order_term": "`{id}` (точно/первое приближение {num})",
+        "s_first_order_total": "сумма наихудших знаков {num}° превышает 5°",
+        "s_first_order_ratio": "сумма наихудших знаков (точно/первое приближение {num})",
+        "s_impossible_term": "гирокомпасирование невозможно: `{id}` = {num} {unit} даёт ошибку горизонтальной составляющей скорости {num2} °/ч ≥ горизонтальной составляющей скорости Земли {num3} °/ч на широте {num4}°",
+        "s_impossible_term_plain": "гирокомпасирование невозможно: `{id}` даёт ошибку горизонтальной составляющей скорости {num2} °/ч ≥ горизонтальной составляющей скорости Земли {num3} °/ч на широте {num4}°",
+        "s_impossible_total": "гирокомпасирование невозможно: погрешности вместе дают ошибку горизонтальной составляющей скорости {num2} °/ч ≥ горизонтальной составляющей скорости Земли {num3} °/ч на широте {num4}°",
+        "s_ceilings": "Действуют верхние границы {ids}: когда все свободные погрешности на верхних границах, суммарная ошибка распределения {num}′, так что требование {num2}′ выполняется с запасом {num3}′.",
+        "s_held_zero": "`{id}` не свободна и не задана: в распределении принимается равной нулю.",
+        "s_range_requirement": "Требование {form} в диапазоне широт от {num}° до {num2}°: допуски выполняются на каждой широте диапазона ({num3} широт сетки как ограничения, проверка на сетке 0,1° вокруг наибольшей: наихудшее отношение итога к требованию {num4}); распределение определяется широтой φ = {num5}°.",
+        "s_range_shown_closest": "Бюджет показан для φ = {num}°, где датчики ТЗ ближе всего к требованию (требование там {num2}′).",
+        "s_range_shown_binding": "Бюджет показан для определяющей широты φ = {num}° (требование там {num2}′).",
+        "s_sec_form": "{num}′ · sec φ",
+        "s_tolerances_method": "сбалансированное распределение ТЗ (критерий {objective}, решение {method}, вариантов условий: {num})",
+        "s_tolerances_method_many": "сбалансированное распределение ТЗ (критерий {objective}, решение {method}, вариантов условий: {num})",
+        "s_published_as": "{ids}: в описании — «{level}», принято как {level2} (`sigma_map` описания).",
+        "s_no_gyro_terms": "Нет погрешностей гироскопов: в описании кандидата нет гироскопов; объедините его с другим описанием (`--gyro GYRO.yaml --accel ACCEL.yaml`).",
+        "s_no_accel_terms": "Нет погрешностей акселерометров: в описании кандидата нет акселерометров; объедините его с другим описанием (`--gyro GYRO.yaml --accel ACCEL.yaml`).",
+        "s_not_assessed_left": "Не оценено погрешностей: {num}; вывод относится только к оценённым, которые оставляют на них вместе {num2}′ бюджета.",
+        "s_not_assessed_none": "Не оценено погрешностей: {num}; оценённые погрешности уже исчерпали весь бюджет.",
+        "s_given_as": "`{id}`: задана как «{kind}» × {num} ({text}).",
+        "s_given_as_plain": "`{id}`: задана как «{kind}» ({text}).",
+        "s_converted": "`{id}`: приведена к уровню {level2} (в описании — {level}; × {num}).",
+        "s_converted_plain": "`{id}`: приведена к уровню {level2} (в описании — {level}).",
+        "s_band": "`{id}`: плотность, измеренная в полосе {num}–{num2} Гц, принята за белый шум; это не коэффициент случайного ухода по Аллану.",
+        "s_as_stated": "`{id}`: как указано в описании: «{data}».",
+        "s_assumption": "`{id}`: допущение (из описания): «{data}».",
+        "s_not_stated": "`{id}` не указана: не оценена.",
+        "s_no_gyro_sheet": "`{id}`: нет описания гироскопов.",
+        "s_no_accel_sheet": "`{id}`: нет описания акселерометров.",
+        "s_in_run_not_repeatability": "Указанная в описании стабильность смещения нуля в запуске — не невоспроизводимость от запуска к запуску.",
+        "s_balanced_tolerance": "Согласованный допуск {qty}.",
+        "s_balanced_tolerance_alone": "Согласованный допуск {qty}; одна она могла бы составлять не более {qty2}.",
+        "s_density_check": "{file}: в разделе `other` «{name}» ({data}) составляет {num}× коэффициента случайного ухода как двусторонняя плотность и {num2}× как односторонняя: расхождение более 10 % в обоих случаях",
+        "s_noise_with_rw": "со случайным уходом из ТЗ",
+        "s_noise_readout": "только шум съёма",
+        "conv_meaning_repeatability": "невоспроизводимость смещения нуля от запуска к запуску: сама погрешность модели",
+        "conv_meaning_unqualified": "значение смещения нуля, которое описание не относит ни к невоспроизводимости, ни к смещению в запуске; оценивается как невоспроизводимость — погрешность, к которой статическое гирокомпасирование наиболее чувствительно (указано в сравнении как допущение)",
+        "conv_meaning_allan_minimum": "минимум кривой девиации Аллана («нестабильность смещения» большинства описаний); B = σ_мин / 0,6643 = 1,505 σ_мин",
+        "conv_meaning_ieee_b": "сам коэффициент нестабильности смещения B по IEEE Std 952",
+        "conv_meaning_average_std": "СКО средних за τ секунд в запуске (нужно указать `tau`); принимается непосредственно за изменение смещения в запуске δω на уровне 1σ",
+        "conv_meaning_angle_random_walk": "коэффициент случайного ухода N (например, °/√ч; наклон −½ девиации Аллана при τ = 1 в единицах времени): сама погрешность модели",
+        "conv_meaning_density_two_sided": "двусторонняя плотность белого шума скорости (например, °/с/√Гц): равна N",
+        "conv_meaning_density_one_sided": "односторонняя плотность шума скорости (спектроанализатора): × 1/√2 к N",
+        "conv_meaning_pulse_value": "вес одного выходного импульса (приращения угла или скорости): сама погрешность модели",
+        "conv_meaning_allan_q": "коэффициент шума квантования Q по Аллану (σ = √3·Q/τ, IEEE Std 952, приложение C) импульсного выхода: μ = √12·Q = 3,464 Q (если шум — округление до импульса, равномерное в пределах импульса)",
+    },
+    "uk": {
+        "combine_rss": "СКВ",
+        "combine_sum": "сума",
+        "method_exact": "точний (у замкненій формі)",
+        "method_clarabel": "чисельний (Clarabel)",
+        "objective_balanced": "збалансований",
+        "objective_reciprocal-cost": "обернена вартість",
+        "statistic_sigma": "за СКВ",
+        "statistic_bound": "межа",
+        "level_bound": "межа",
+        "published_max": "макс.",
+        "published_typ": "тип.",
+        "published_unstated": "рівень не вказано",
+        "grade_navigation": "навігаційний",
+        "grade_tactical": "тактичний",
+        "grade_industrial": "промисловий",
+        "grade_consumer": "побутовий",
+        "kind_imu": "інерціальний блок",
+        "kind_gyro": "гіроскоп",
+        "kind_accelerometer": "акселерометр",
+        "tech_RLG": "ЛГ",
+        "tech_FOG": "ВОГ",
+        "tech_MEMS": "МЕМС",
+        "tech_HRG": "ХТГ",
+        "tech_DTG": "ДНГ",
+        "tech_quartz": "кварцові",
+        "tech_other": "інша",
+        "conv_repeatability": "невідтворюваність",
+        "conv_unqualified": "без уточнення",
+        "conv_allan_minimum": "мінімум девіації Аллана",
+        "conv_ieee_b": "коефіцієнт B (IEEE 952)",
+        "conv_average_std": "СКВ середніх за τ",
+        "conv_angle_random_walk": "коефіцієнт випадкового відходу",
+        "conv_density_two_sided": "двостороння густина шуму",
+        "conv_density_one_sided": "одностороння густина шуму",
+        "conv_pulse_value": "ціна імпульсу",
+        "conv_allan_q": "коефіцієнт Q Аллана",
+        "verdict_met": "виконано",
+        "verdict_not_met": "не виконано",
+        "verdict_impossible": "неможливо",
+        "verdict_not_assessed": "не оцінено",
+        "verdict_undecided": "не вирішено",
+        "scenario_base": "основний",
+        "scen_latitude": "широта",
+        "scen_gravity": "сила тяжіння",
+        "scen_time": "час",
+        "scen_max_tilt": "нахил",
+        "scen_heading": "курс",
+        "scen_configuration": "склад",
+        "scen_algorithm": "алгоритм",
+        "scen_positions": "положення",
+        "scen_index_time": "час повороту",
+        "scen_index_axis": "вісь повороту",
+        "scen_same": "як у ТЗ",
+        "gravity_given": "задано",
+        "heading_worst_value": "найгірший",
+        "group_gyros_rlg": "Лазерні гіроскопи (ЛГ)",
+        "group_accels_rlg": "Акселерометри (АК)",
+        "group_gyros_tech": "Гіроскопи ({tech})",
+        "group_accels_tech": "Акселерометри ({tech})",
+        "group_gyros_plain": "Гіроскопи",
+        "group_accels_plain": "Акселерометри",
+        "group_indexing": "Поворотний пристрій",
+        "config_three": "трьохосьовий",
+        "config_single": "одноосьовий",
+        "config_sensors": "{axes}: {gyros} + {accels}",
+        "three_gyros": "три гіроскопи",
+        "three_accels": "три акселерометри",
+        "one_gyro": "один гіроскоп",
+        "one_accel": "один акселерометр",
+        "sensors_tech": "{sensors} ({tech})",
+        "symbol_gyro": "гіроскоп {symbol}",
+        "symbol_accel": "акселерометр {symbol}",
+        "symbol_indexing": "поворот {symbol}",
+        "sweep_title": "ΔA залежно від параметра {field}",
+        "field_site.latitude": "«широта»",
+        "field_alignment.time": "«час виставки»",
+        "field_alignment.max_tilt": "«нахил»",
+        "field_alignment.heading": "«курс»",
+        "diff_rss": "СКВ",
+        "id_col": "Код",
+        "sim_title": "моделювання в часовій області",
+        "sim_operating_point": "Умови",
+        "sim_latitude": "Широта φ",
+        "sim_time": "час осереднення T",
+        "sim_turns_included": "включно з поворотами",
+        "sim_tilt": "нахил ±{tilt} (знаки тангажа і крену розігруються в кожному досліді)",
+        "sim_heading_worst": "курс найгірший, моделюється при A = {heading}",
+        "sim_heading": "курс ψ = {heading}",
+        "sim_simulation": "Моделювання",
+        "sim_runs_line": "дослідів: {runs}, початкове число {seed}, {rate} ({samples} відліків на дослід і канал)",
+        "sim_method": "У кожному досліді розігруються задані похибки (нормально на рівні 1σ або рівномірно для межі), з ними інтегруються істинна кутова швидкість Землі та уявне прискорення, накопичені кут і швидкість квантуються цінами імпульсів з випадковою початковою фазою, {rest}.",
+        "sim_method_turns": "блок повертається навколо осі z корпусу між положеннями на задані кути (з похибкою кута кожної зупинки), відліки під час повороту відкидаються, а дрейфи й блукання зміщень тривають, прирости в кожному положенні осереднюються ({dwell}, лічильник починається з випадкової фази), положення демодулюються заданими кутами і виконується алгоритм виставки процедури",
+        "sim_method_one": "прирости осереднюються за T і виконується алгоритм виставки",
+        "sim_azimuth_error": "Похибка азимута",
+        "sim_mean": "Середнє, ′",
+        "sim_max": "макс.",
+        "sim_simulated": "Моделювання",
+        "sim_expectation": "Очікування за строгою моделлю для цих розіграшів",
+        "sim_analytic_rss": "Аналітично, модель {model}, СКВ",
+        "sim_analytic_sum": "Аналітично, модель {model}, арифметична сума",
+        "sim_expectation_note": "Очікування за строгою моделлю — модель першого порядку з незалежними розіграшами по осях (СКВ по осях, середнє лінійного дрейфу ½, квантування 1/√6 по осі), осереднена за сполученнями знаків нахилу, що траплялися в дослідах; значення моделі {model} — значення звіту (найгірше сполучення знаків по осях), рівень 1σ.",
+        "sim_requirement_at_confidence": "з довірчою ймовірністю {p} (двосторонньою)",
+        "sim_requirement_at_sigma": "на рівні {sigma}σ",
+        "sim_simulated_quantile": "Модельований квантиль {p} для |ΔA|",
+        "sim_simulated_sigma": "Модельоване значення {sigma}σ (СКЗ × {sigma})",
+        "sim_interval": "95-відсотковий інтервал [{low}, {high}] за {runs} дослідами",
+        "sim_verdict_met": "виконано",
+        "sim_verdict_not_met": "НЕ виконано",
+        "sim_verdict_undecided": "не вирішено",
+        "sim_why_met": "увесь інтервал у межах вимоги",
+        "sim_why_not_met": "увесь інтервал перевищує вимогу",
+        "sim_why_undecided": "інтервал містить вимогу; вирішать приблизно {runs} дослідів",
+        "sim_per_term": "За складовими",
+        "sim_per_term_note": "По одній похибці (решта нульові), ті самі початкові числа. Моделювання: СКЗ ΔA за дослідами; очікування: за строгою моделлю (квантування з кінцевою фазою, яку задає істинна швидкість); аналітично: модель {model}, 1σ.",
+        "sim_col_simulated_rms": "СКЗ моделювання, ′ (95-відсотковий інтервал)",
+        "sim_col_expected": "Очікування, ′",
+        "sim_col_sigma": "Аналітично, за СКВ, ′",
+        "sim_col_bound": "Аналітично, межа, ′",
+        "sim_col_ratio_sigma": "Моделювання / за СКВ",
+        "sim_col_ratio_bound": "Моделювання / межа",
+        "sim_analytic_note": "Аналітичні внески ({model}, 1σ); щоб моделювати кожну похибку окремо, запустіть з `--per-term`.",
+        "sim_col_analytic": "Аналітично, ′",
+        "sim_col_analytic_1s": "Аналітично, ′ (1σ)",
+        "sim_col_simulated": "Моделювання, ′",
+        "sim_histogram_alt": "Гістограма модельованої похибки азимута",
+        "sim_histogram_alt_ns": "Гістограма модельованої похибки азимута та A(t) дослідження шуму",
+        "sim_runs": "Досліди",
+        "sim_runs_value": "{runs} (початкове число {seed}), {rate}, {samples} відліків на дослід і канал",
+        "sim_signs": "знаки розігруються в кожному досліді",
+        "sim_heading_worst_at": "найгірший, моделюється при A = {heading}",
+        "sim_turns_detail": "моделювання: осереднення {dwell} у кожному положенні, відліки поворотів відкидаються, положення демодулюються заданими кутами",
+        "sim_requirement_line": "ΔA ≤ {target} на рівні {sigma}σ; моделювання {simulated}",
+        "sim_histogram_caption": "Модельовані похибки азимута в {runs} дослідах з аналітичними позначками ±1σ/±3σ.",
+        "sim_noise_caption": "A(t) одного запису для п'яти способів обробки та смуга ±вимога.",
+        "sim_plot_runs": "досліди",
+        "sim_plot_error": "похибка азимута, кут. хв",
+        "sim_plot_strict": "очікування за строгою моделлю",
+        "sim_plot_model_rss": "{model}, СКВ",
+        "sim_plot_time": "час t, с",
+        "sim_plot_a": "A(t) − A, кут. хв",
+        "model_name_paper": "модель статті",
+        "model_name_strict": "строга модель",
+        "sim_plot_simulated": "моделювання, дослідів: {runs}",
+        "sim_plot_title": "{name}: похибка азимута",
+        "plot_group_gyro": "гіроскоп",
+        "plot_group_accel": "акселерометр",
+        "plot_group_indexing": "поворот",
+        "ns_title": "Дослідження шуму ЛГ",
+        "ns_title_paper": "Дослідження шуму ЛГ (розділ статті «Погрешности ЛГ – случайные функции времени»)",
+        "ns_setup": "Блок у горизонті, вихід ЛГ {rate} із шумом знімання амплітуди (3σ) {amplitude} на відлік, ціна імпульсу μ = {pulse}, зміщення нуля в запуску дрейфує до {bias} за запис {duration}; записів: {records}. Кожен спосіб оцінює швидкість щосекунди за даними на [0, t]. δA = 3σ A(t) за записами і середнє A (похибка відносно істинного курсу) при t = {at}; час готовності — час, після якого δA лишається ≤ {target}. Згладжування: ковзне середнє за {samples} відліками ({smoothing}); відсікання: {clip} відліків замінюються середнім.",
+        "ns_setup_short": "Вихід ЛГ {rate}, амплітуда шуму знімання (3σ) {amplitude} на відлік; записів: {records}; δA = 3σ A(t) за записами при t = {at}; готовність: δA лишається ≤ {target}.",
+        "ns_scenario_head": "R = {rw}; σ шуму знімання = {readout}, виміряна амплітуда виходу {amplitude}",
+        "ns_method": "Спосіб",
+        "ns_delta_at": "δA при {t}, ′",
+        "ns_mean_a": "Середнє A, ′",
+        "ns_readiness": "Готовність, с",
+        "ns_not_reached": "не досягнуто",
+        "ns_gain": "Без обробки проти згладжування з осередненням: відношення δA {gain}",
+        "ns_gain_time": ", відношення часу готовності {gain}",
+        "ns_paper_head": "Порівняння зі статтею.",
+        "ns_paper": "У статті δA = {raw} → {smoothed} ({ratio}×) зі збереженням середнього ({raw_mean} → {smoothed_mean}) і скороченням часу готовності на порядок; проріджування не дає виграшу; відсікання знижує δA до {clipped}, але зсуває середнє до {clipped_mean}; метод найменших квадратів залишає δA ({ls}) і зсуває середнє ({ls_mean}). Чому моделювання дає такий результат:",
+        "ns_why_integrates": "ЛГ інтегрує: його вихід — лік імпульсів, тому середнє приростів на [0, t] — різниця ліку, поділена на t. Білий шум знімання (за кутом) входить у просте середнє лише через дві крайні точки, як √2·σ/t; білий шум *швидкості* (випадковий відхід R) — як R/√t.",
+        "ns_why_decimation": "**Проріджування** (читання лічильника з частотою 1 Гц) зберігає крайні точки і тому нічого не змінює: тут збігається з обробкою без змін, у статті — «практично не дає результату».",
+        "ns_why_smoothing": "**Згладжування з ковзним середнім** зважує прирости трапецією: шум знімання на кожному кінці осереднюється за M відліками, його внесок падає аж до √M = {gain} разів (менше, де квантування майже сталого кута не біле), а лінійний фільтр зберігає середнє. Білий шум швидкості він зменшити не може — для нього просте середнє вже оптимальне: де переважає випадковий відхід, згладжування нічого не дає. {ratio}× і «на порядок» у статті відповідають ЛГ з переважним шумом знімання; довжина згладжування, вікно осереднення, широта і поділ шуму на шум знімання та випадковий відхід у статті не вказані, тому відтворюється лише тенденція, а не значення.",
+        "ns_why_clipping": "**Відсікання** окремих відліків розриває пари протилежних приростів, які створює шум знімання (завищений відлік змінюється заниженим): кожен замінений відлік залишає в сумі половину пари, і похибка зростає, а не падає. Меншу δA після відсікання в статті із шумом знімання не відтворено; зсув середнього — відтворено.",
+        "ns_why_least_squares": "**Пряма методу найменших квадратів**, узята в поточний момент, найсильніше зважує крайні відліки: шум не падає (зростає приблизно вдвічі), а дрейфуюче зміщення екстраполюється і зсуває середнє, як у статті.",
+        "ns_paper_short": "У статті: δA {raw} → {smoothed} при згладжуванні з осередненням, час готовності скорочується на порядок.",
+        "s_ns_raw": "просте осереднення",
+        "s_ns_decimated": "проріджування {num} Гц → 1 Гц",
+        "s_ns_clipped": "відсікання викидів",
+        "s_ns_least_squares": "лінійний метод найменших квадратів",
+        "s_ns_smoothed": "згладжування + ковзне середнє",
+        "s_not_given": "`{id}` не задано: вважається нульовою.",
+        "s_given_at": "`{id}` задано на рівні {level}; зведено до рівня {level2}.",
+        "s_characteristic": "`{id}` — характеристика, моделюється як задано ({num} {unit}), а не як значення рівня {level}.",
+        "s_heading_worst": "Найгірший курс моделюється при A = 45° (ψ' = 45°).",
+        "s_turned": "Блок повертається між положеннями ({procedure}): один запис тривалістю {num} с від увімкнення, осереднення {num2} с у кожному положенні, відліки поворотів відкидаються, положення демодулюються заданими кутами.",
+        "s_in_run_law": "Зміщення нуля в запуску моделюється за законом `{law}` (w = {num}), а не з вагою моделі `in_run_weight` = {num2}.",
+        "s_procedure_one": "одне положення",
+        "s_procedure_many": "положень: {num} ({angles})",
+        "s_procedure_many_turn": "положень: {num} ({angles}), {num2} с на поворот",
+        "s_against": "{name} за ТЗ «{name2}»",
+        "s_sensor_values": "Значення похибок датчиків з технічного опису {file} ({name}).",
+        "s_sensor_values_plain": "Значення похибок датчиків з технічного опису {file}.",
+        "s_gravity_normal": "нормальна сила тяжіння WGS-84 (формула Сомільяни, на поверхні еліпсоїда)",
+        "s_paper_one_position": "форма `paper` описує одне положення",
+        "s_first_order": "перше наближення незастосовне: {text}",
+        "s_first_order_term": "`{id}` (точно/перше наближення {num})",
+        "s_first_order_total": "сума найгірших знаків {num}° перевищує 5°",
+        "s_first_order_ratio": "сума найгірших знаків (точно/перше наближення {num})",
+        "s_impossible_term": "гірокомпасування неможливе: `{id}` = {num} {unit} дає похибку горизонтальної складової швидкості {num2} °/год ≥ горизонтальної складової швидкості Землі {num3} °/год на широті {num4}°",
+        "s_impossible_term_plain": "гірокомпасування неможливе: `{id}` дає похибку горизонтальної складової швидкості {num2} °/год ≥ горизонтальної складової швидкості Землі {num3} °/год на широті {num4}°",
+        "s_impossible_total": "гірокомпасування неможливе: похибки разом дають похибку горизонтальної складової швидкості {num2} °/год ≥ горизонтальної складової швидкості Землі {num3} °/год на широті {num4}°",
+        "s_ceilings": "Діють верхні межі {ids}: коли всі вільні похибки на верхніх межах, сумарна похибка розподілу {num}′, тож вимога {num2}′ виконується із запасом {num3}′.",
+        "s_held_zero": "`{id}` не вільна і не задана: у розподілі вважається нульовою.",
+        "s_range_requirement": "Вимога {form} у діапазоні широт від {num}° до {num2}°: допуски виконуються на кожній широті діапазону ({num3} широт сітки як обмеження, перевірка на сітці 0,1° навколо найбільшої: найгірше відношення підсумку до вимоги {num4}); розподіл визначається широтою φ = {num5}°.",
+        "s_range_shown_closest": "Бюджет показано для φ = {num}°, де датчики ТЗ найближчі до вимоги (вимога там {num2}′).",
+        "s_range_shown_binding": "Бюджет показано для визначальної широти φ = {num}° (вимога там {num2}′).",
+        "s_sec_form": "{num}′ · sec φ",
+        "s_tolerances_method": "збалансований розподіл ТЗ (критерій {objective}, розв'язок {method}, варіантів умов: {num})",
+        "s_tolerances_method_many": "збалансований розподіл ТЗ (критерій {objective}, розв'язок {method}, варіантів умов: {num})",
+        "s_published_as": "{ids}: в описі — «{level}», прийнято як {level2} (`sigma_map` опису).",
+        "s_no_gyro_terms": "Немає похибок гіроскопів: в описі кандидата немає гіроскопів; об'єднайте його з іншим описом (`--gyro GYRO.yaml --accel ACCEL.yaml`).",
+        "s_no_accel_terms": "Немає похибок акселерометрів: в описі кандидата немає акселерометрів; об'єднайте його з іншим описом (`--gyro GYRO.yaml --accel ACCEL.yaml`).",
+        "s_not_assessed_left": "Не оцінено похибок: {num}; висновок стосується лише оцінених, які залишають на них разом {num2}′ бюджету.",
+        "s_not_assessed_none": "Не оцінено похибок: {num}; оцінені похибки вже вичерпали весь бюджет.",
+        "s_given_as": "`{id}`: задано як «{kind}» × {num} ({text}).",
+        "s_given_as_plain": "`{id}`: задано як «{kind}» ({text}).",
+        "s_converted": "`{id}`: зведено до рівня {level2} (в описі — {level}; × {num}).",
+        "s_converted_plain": "`{id}`: зведено до рівня {level2} (в описі — {level}).",
+        "s_band": "`{id}`: густина, виміряна в смузі {num}–{num2} Гц, прийнята за білий шум; це не коефіцієнт випадкового відходу за Алланом.",
+        "s_as_stated": "`{id}`: як зазначено в описі: «{data}».",
+        "s_assumption": "`{id}`: припущення (з опису): «{data}».",
+        "s_not_stated": "`{id}` не вказано: не оцінено.",
+        "s_no_gyro_sheet": "`{id}`: немає опису гіроскопів.",
+        "s_no_accel_sheet": "`{id}`: немає опису акселерометрів.",
+        "s_in_run_not_repeatability": "Зазначена в описі стабільність зміщення нуля в запуску — не невідтворюваність від запуску до запуску.",
+        "s_balanced_tolerance": "Узгоджений допуск {qty}.",
+        "s_balanced_tolerance_alone": "Узгоджений допуск {qty}; сама вона могла б становити не більше {qty2}.",
+        "s_density_check": "{file}: у розділі `other` «{name}» ({data}) становить {num}× коефіцієнта випадкового відходу як двостороння густина і {num2}× як одностороння: розбіжність понад 10 % в обох випадках",
+        "s_noise_with_rw": "з випадковим відходом з ТЗ",
+        "s_noise_readout": "лише шум знімання",
+        "conv_meaning_repeatability": "невідтворюваність зміщення нуля від запуску до запуску: сама похибка моделі",
+        "conv_meaning_unqualified": "значення зміщення нуля, яке опис не відносить ні до невідтворюваності, ні до зміщення в запуску; оцінюється як невідтворюваність — похибка, до якої статичне гірокомпасування найчутливіше (зазначено в порівнянні як припущення)",
+        "conv_meaning_allan_minimum": "мінімум кривої девіації Аллана («нестабільність зміщення» більшості описів); B = σ_мин / 0,6643 = 1,505 σ_мин",
+        "conv_meaning_ieee_b": "сам коефіцієнт нестабільності зміщення B за IEEE Std 952",
+        "conv_meaning_average_std": "СКВ середніх за τ секунд у запуску (потрібно вказати `tau`); береться безпосередньо як зміна зміщення в запуску δω на рівні 1σ",
+        "conv_meaning_angle_random_walk": "коефіцієнт випадкового відходу N (наприклад, °/√год; нахил −½ девіації Аллана при τ = 1 в одиницях часу): сама похибка моделі",
+        "conv_meaning_density_two_sided": "двостороння густина білого шуму швидкості (наприклад, °/с/√Гц): дорівнює N",
+        "conv_meaning_density_one_sided": "одностороння густина шуму швидкості (спектроаналізатора): × 1/√2 до N",
+        "conv_meaning_pulse_value": "вага одного вихідного імпульсу (приросту кута або швидкості): сама похибка моделі",
+        "conv_meaning_allan_q": "коефіцієнт шуму квантування Q за Алланом (σ = √3·Q/τ, IEEE Std 952, додаток C) імпульсного виходу: μ = √12·Q = 3,464 Q (якщо шум — округлення до імпульсу, рівномірне в межах імпульсу)",
+    },
+}
+for _lang, _entries in _REVIEW_MESSAGES.items():
+    _MESSAGES[_lang].update(_entries)
+
+SENTENCE_KEYS: tuple[str, ...] = tuple(k for k in _REVIEW_MESSAGES["en"]
+                                       if k.startswith(("s_", "conv_meaning_")))
+"""The message keys whose English text is a sentence the program writes into a document (a
+remark, a warning, a reason): :meth:`Translator.text` recognises it and writes it in the
+report's language."""
+
+
+_SLOTS = {
+    "id": r"[a-z]+\.[a-z_]+",
+    "ids": r"[a-z]+\.[a-z_]+(?:, [a-z]+\.[a-z_]+)*",
+    "num": r"[-+]?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?",
+    "unit": r"\S+",
+    "qty": r"[-+]?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)? \S+",
+}
+"""What each kind of placeholder of a sentence matches (the kind is the name without its
+digits: ``{num2}`` is a ``num``); any other placeholder matches any text."""
+
+_PLACEHOLDER = re.compile(r"\{([a-z_]+?)(\d*)\}")
+_NUMBER_IN_TEXT = re.compile(r"(?<![\w.])\d+(?:\.\d+)?(?:e[-+]?\d+)?(?![\w.])")
+
+
+@cache
+def _sentence_patterns() -> tuple[tuple[str, re.Pattern[str]], ...]:
+    """(key, regex) of every sentence (:data:`SENTENCE_KEYS`), from its English text."""
+    out = []
+    for key in SENTENCE_KEYS:
+        template = _MESSAGES["en"][key]
+        parts, pos = [], 0
+        for match in _PLACEHOLDER.finditer(template):
+            parts.append(re.escape(template[pos:match.start()]))
+            name, kind = match.group(1) + match.group(2), match.group(1)
+            parts.append(f"(?P<{name}>{_SLOTS.get(kind, '.+?')})")
+            pos = match.end()
+        parts.append(re.escape(template[pos:]))
+        out.append((key, re.compile("".join(parts), re.DOTALL)))
+    # the most specific first: the longest fixed text
+    out.sort(key=lambda item: -len(_PLACEHOLDER.sub("", _MESSAGES["en"][item[0]])))
+    return tuple(out)
+
+
+_TECHNOLOGY_GROUPS = {"gyro": "gyros", "accel": "accels"}
+
+
 class Translator:
     """Look up report wording for one language (English for anything missing)."""
 
@@ -753,15 +1521,237 @@ class Translator:
         text = _MESSAGES[self.lang].get(key) or _MESSAGES["en"].get(key, key)
         return text.format(**fields) if fields else text
 
+    def has(self, key: str) -> bool:
+        """Whether ``key`` is a message of the tables."""
+        return key in _MESSAGES["en"]
+
+    # ------------------------------------------------------------------ numbers and units
+
+    def num(self, value: float | None, digits: int = 3) -> str:
+        """``value`` with ``digits`` significant digits in this language (decimal comma in ru/uk)."""
+        return format_number(value, digits, self.lang)
+
+    def given(self, value: float | None) -> str:
+        """``value`` in its shortest form (``0.01``; ``0,01`` in ru/uk)."""
+        return "—" if value is None else localize(f"{value:g}", self.lang)
+
+    def unit(self, unit: str | None) -> str:
+        """A unit as this language writes it (:func:`gyroreq.report.unit_text.unit_text`)."""
+        return unit_text(unit, self.lang)
+
+    def qty(self, number: str, unit: str | None) -> str:
+        """A formatted number and its unit, unbreakable (``0,01 °/ч``)."""
+        return quantity(number, unit, self.lang)
+
+    def numbers_in(self, text: str) -> str:
+        """Every plain number in ``text`` (a short phrase the program wrote, e.g. ``95 % (1.96σ)``)
+        in this language's convention."""
+        if self.lang == "en":
+            return text
+        return _NUMBER_IN_TEXT.sub(lambda m: localize(m.group(0), self.lang), text)
+
+    def quantity_text(self, text: str | None) -> str:
+        """``"4.2 arcmin"`` (a number and a unit as one string) → ``4,2′``; else as is."""
+        if not text:
+            return ""
+        number, _, unit = str(text).partition(" ")
+        if not re.fullmatch(_SLOTS["num"], number):
+            return str(text)
+        return quantity(localize(number, self.lang), unit or None, self.lang)
+
+    # ------------------------------------------------------------------ names of values
+
+    def name(self, prefix: str, value: object) -> str:
+        """The name of ``value`` of an enumeration (``prefix_value`` in the tables), or the value
+        itself when it has none: ``name("objective", "balanced")``."""
+        key = f"{prefix}_{value}"
+        return self(key) if key in _MESSAGES["en"] else str(value)
+
+    def combine(self, combine: str | None) -> str:
+        """``rss`` → ``RSS`` (ru ``СКО``, uk ``СКВ``); ``sum`` → ``SUM`` (ru ``сумма``)."""
+        return self.name("combine", combine) if combine else ""
+
+    def level(self, level: object) -> str:
+        """A statistical level as a document writes it (``1σ``, ``bound``, ``95 % (1.96σ)``)."""
+        if level is None:
+            return ""
+        text = str(level)
+        if text == "bound":
+            return self("level_bound")
+        if f"published_{text}" in _MESSAGES["en"]:
+            return self(f"published_{text}")
+        return self.numbers_in(text)
+
+    def scenario(self, name: str) -> str:
+        """A scenario's name: the default one (``base``) and the names the program makes of a
+        scenario's overrides (``latitude 62 deg, time 10 min``) translated, a user's as given."""
+        if name == "base":
+            return self("scenario_base")
+        if name == "same as the spec":
+            return self("scen_same")
+        if self.lang == "en":
+            return name
+        parts = []
+        for part in name.split(", "):
+            key, _, value = part.partition(" ")
+            if f"scen_{key}" not in _MESSAGES["en"] or not value:
+                return name  # a user's own name
+            if value == "worst":
+                shown = self("heading_worst_value")
+            elif key == "configuration":
+                shown = self(value)
+            else:
+                shown = self.quantity_text(value)
+            parts.append(f"{self(f'scen_{key}')} {shown}")
+        return ", ".join(parts)
+
+    def gravity_source(self, source: str) -> str:
+        """Where the gravity came from: ``given``, or the normal-gravity formula."""
+        return self("gravity_given") if source == "given" else self.text(source)
+
+    def verdict(self, verdict: str | None) -> str:
+        """A verdict value (``met``, ``not_met``, ``impossible``, …) in words."""
+        return self.name("verdict", verdict) if verdict else ""
+
+    def field(self, field: str) -> str:
+        """A spec field a sweep varies, as a reader names it."""
+        return self.name("field", field)
+
+    def term_symbol(self, term_id: str, symbol: str) -> str:
+        """``gyro Δω``: a term's group and symbol (a sweep's column)."""
+        group = term_id.split(".", 1)[0]
+        key = f"symbol_{group}"
+        return self(key, symbol=symbol) if key in _MESSAGES["en"] else f"{group} {symbol}"
+
+    def technology(self, technology: str | None) -> str:
+        """A sensor technology (``FOG`` → ru ``ВОГ``); empty for none."""
+        return self.name("tech", technology) if technology else ""
+
+    # ------------------------------------------------------------------ labels from technology
+
+    @staticmethod
+    def _techs(technology: Mapping[str, Any] | None) -> tuple[str | None, str | None]:
+        tech = technology or {}
+        gyro, accel = tech.get("gyro"), tech.get("accel")
+        return (gyro if gyro not in (None, "other") else None,
+                accel if accel not in (None, "other", "RLG") else None)
+
+    def group_label(self, group: str, technology: Mapping[str, Any] | None = None) -> str:
+        """The heading of a sensor group, true to the sensors' technology: the paper's "Laser
+        gyros (LG)" / "Accelerometers (AC)" only for RLG gyros; "Gyros (FOG)", "Gyros (MEMS)",
+        "Accelerometers (MEMS)" for a stated technology; else "Gyros" / "Accelerometers"."""
+        gyro, accel = self._techs(technology)
+        if group == "indexing":
+            return self("group_indexing")
+        if gyro == "RLG":
+            return self(f"group_{_TECHNOLOGY_GROUPS.get(group, group)}_rlg")
+        tech = gyro if group == "gyro" else accel
+        word = _TECHNOLOGY_GROUPS.get(group, group)
+        if tech:
+            return self(f"group_{word}_tech", tech=self.technology(tech))
+        return self(f"group_{word}_plain")
+
+    def configuration(self, configuration: str, technology: Mapping[str, Any] | None = None) -> str:
+        """The unit's configuration in words: ``three-axis (3 LG + 3 AC)`` for the paper's RLG
+        unit, else ``three-axis: three gyros (FOG) + three accelerometers``."""
+        gyro, accel = self._techs(technology)
+        if gyro == "RLG" or configuration not in ("three-axis", "single-axis"):
+            return self(configuration)
+        three = configuration == "three-axis"
+        gyros = self("three_gyros" if three else "one_gyro")
+        accels = self("three_accels" if three else "one_accel")
+        if gyro:
+            gyros = self("sensors_tech", sensors=gyros, tech=self.technology(gyro))
+        if accel:
+            accels = self("sensors_tech", sensors=accels, tech=self.technology(accel))
+        return self("config_sensors", axes=self("config_three" if three else "config_single"),
+                    gyros=gyros, accels=accels)
+
+    # ------------------------------------------------------------------ sentences
+
+    def reason(self, reason: str | None) -> str:
+        """A validity reason without its leading "first order does not hold: " (the report's
+        sentence says so already), in this language."""
+        if not reason:
+            return ""
+        head = "first order does not hold: "
+        if reason.startswith(head):
+            return self._parts(reason[len(head):])
+        return self.text(reason)
+
+    def text(self, sentence: str | None) -> str:
+        """A sentence the program wrote into a document in English (a remark, a warning, a
+        reason, a generated name) in this language: recognised by its English wording (the
+        ``s_*`` messages), its numbers, units and levels written as this language writes them,
+        its term ids in code; several sentences are translated one by one. A sentence that is
+        not the program's (a user's note, a datasheet's assumption) is left as written."""
+        if not sentence or self.lang == "en":
+            return sentence or ""
+        return _translate(self.lang, sentence)
+
+    def _parts(self, text: str) -> str:
+        return "; ".join(self.text(part) for part in text.split("; "))
+
+    # ------------------------------------------------------------------ the rest
+
     def procedure(self, proc: dict[str, Any]) -> str:
         """The procedure of an operating-point document (``procedure``) in words."""
         if proc["turns"] == 0:
             return self("procedure_one")
-        angles = ", ".join(f"{a:g}°" for a in proc["angles_deg"])
+        angles = ", ".join(f"{self.given(a)}°" for a in proc["angles_deg"])
         return self("procedure_many", n=proc["positions"], angles=angles, turns=proc["turns"],
-                    index=f"{proc['index_time_s']:g}", dwell=f"{proc['dwell_s']:.4g}")
+                    index=self.given(proc["index_time_s"]),
+                    dwell=localize(f"{proc['dwell_s']:.4g}", self.lang))
 
     def term_name(self, term_id: str) -> str:
         """The localised name of a term id such as ``gyro.bias_repeatability`` (an unknown id as is)."""
         key = term_id.split(".", 1)[-1]
         return _TERM_NAMES[self.lang].get(key, term_id)
+
+
+@lru_cache(maxsize=4096)
+def _translate(lang: str, sentence: str) -> str:
+    tr = Translator(lang)
+    whole = _match(tr, sentence)
+    if whole is not None:
+        return whole
+    pieces = re.split(r"(?<=[.;])\s+(?=[A-Z])", sentence)
+    if len(pieces) > 1:
+        return " ".join(_match(tr, piece) or piece for piece in pieces)
+    return sentence
+
+
+def _match(tr: Translator, sentence: str) -> str | None:
+    for key, pattern in _sentence_patterns():
+        found = pattern.fullmatch(sentence)
+        if found is not None:
+            fields = {name: _field(tr, name, value) for name, value in found.groupdict().items()}
+            return tr(key, **fields)
+    return None
+
+
+def _field(tr: Translator, name: str, value: str) -> str:
+    """One placeholder's text in ``tr``'s language, by the placeholder's kind."""
+    kind = name.rstrip("0123456789")
+    if kind == "ids":
+        return ", ".join(f"`{i}`" for i in value.split(", "))
+    if kind in ("id", "data", "file", "name", "law"):
+        return value
+    if kind == "num":
+        return localize(value, tr.lang)
+    if kind == "unit":
+        return tr.unit(value)
+    if kind == "qty":
+        return tr.quantity_text(value)
+    if kind == "level":
+        return tr.level(value)
+    if kind == "kind":
+        return tr.name("conv", value)
+    if kind == "method":
+        return tr.name("method", value)
+    if kind == "objective":
+        return tr.name("objective", value)
+    if kind == "text":
+        return tr.text(value) if _match(tr, value) is not None else tr._parts(value)
+    translated = tr.text(value)
+    return translated if translated != value else tr.numbers_in(value)

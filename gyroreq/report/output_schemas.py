@@ -49,7 +49,7 @@ VERDICTS: tuple[str, ...] = ("met", "not_met", "impossible", "not_assessed")
 """``requirement.verdict`` of a report (:attr:`gyroreq.analyses.budget.BudgetResult.verdict`)."""
 
 ALLOCATION_TERM_KEYS: tuple[str, ...] = (
-    "tolerance", "tolerance_unit", "tolerance_si", "contribution_arcmin", "ratio",
+    "tolerance", "tolerance_unit", "tolerance_unit_display", "tolerance_si", "contribution_arcmin", "ratio",
     "single_term_tolerance_si", "single_term_tolerance", "binding", "shadow_price")
 """The keys the balanced allocation adds to every report term (with a requirement only)."""
 
@@ -98,6 +98,17 @@ def _string(description: str | None = None, *, null: bool = False) -> Schema:
 
 def _unit(what: str, *, null: bool = False) -> Schema:
     return _string(f"a unit string: the unit of {what}", null=null)
+
+
+def _unit_display(what: str, *, null: bool = False) -> Schema:
+    return _string(f"the unit of {what} as a person reads it (Unicode: °/h, °/√h, m/s², µg)",
+                   null=null)
+
+
+def _technology() -> Schema:
+    tech = _string("RLG, FOG, MEMS, HRG, DTG, quartz or other (null: not stated)", null=True)
+    return _object({"gyro": tech, "accel": tech},
+                   description="the sensors' technology, which the group labels follow")
 
 
 def _boolean(description: str | None = None, *, null: bool = False) -> Schema:
@@ -269,7 +280,8 @@ def _header(kind: str) -> dict[str, Schema]:
             "gyroreq_version": _string("the gyroreq version that wrote the document"),
             "name": _string("the spec's name"),
             "notes": _string("the spec's notes", null=True),
-            "file": _string("the spec file (null for a spec given as a mapping)", null=True)}
+            "file": _string("the spec file (null for a spec given as a mapping)", null=True),
+            "technology": _technology()}
 
 
 # --------------------------------------------------------------------------- report
@@ -279,6 +291,7 @@ def _report_term() -> Schema:
         "given": _boolean("whether the spec gives a value (a term not given counts as zero)"),
         "value": _number("the value as given, in unit (null: not given)", null=True),
         "unit": _unit("value, as the spec writes it (null: not given)", null=True),
+        "unit_display": _unit_display("value", null=True),
         "sigma_given": {"anyOf": [_number(), _const("bound"), {"type": "null"}],
                         "description": "the statistical level the value was given at: 1, 2, 3 "
                                        "or 'bound' (null: not given)"},
@@ -295,6 +308,7 @@ def _report_term() -> Schema:
         "tolerance": _number("the balanced tolerance, in tolerance_unit (null: unbounded)",
                              null=True),
         "tolerance_unit": _unit("tolerance and single_term_tolerance"),
+        "tolerance_unit_display": _unit_display("tolerance"),
         "tolerance_si": _number("the balanced tolerance in si_unit (null: unbounded)", null=True),
         "contribution_arcmin": _arcmin("s_i·x_i at the tolerance", null=True),
         "ratio": _number("tolerance / value (> 1: tighter than needed; null: none)", null=True),
@@ -309,6 +323,7 @@ def _report_term() -> Schema:
         "published": _or_null(_object({
             "text": _string("the published value as written"),
             "unit": _unit("the published value"),
+            "unit_display": _unit_display("the published value"),
             "arcmin": _arcmin("the published ΔA"),
             "upper_bound": _boolean("a bound ('≤') rather than a value"),
             "tolerance_arcmin": _arcmin("half a unit of the last printed digit (0 for a bound)"),
@@ -443,6 +458,7 @@ def _report_schema() -> Schema:
             "tolerances": _array(_object({
                 "id": _ref("term_id"),
                 "unit": _unit("values"),
+                "unit_display": _unit_display("values"),
                 "values": _array(_number("the balanced tolerance under the row's procedure "
                                          "(null: not assessed or unbounded)", null=True)),
                 "unbounded": _array(_boolean("the term cancels under the row's procedure")),
@@ -493,6 +509,7 @@ def _candidate() -> Schema:
         "si_unit": _unit("value_si and tolerance_si (SI)"),
         "value": _number("the value in unit (null: not stated)", null=True),
         "unit": _unit("value and tolerance"),
+        "unit_display": _unit_display("value and tolerance"),
         "azimuth_error_arcmin": _arcmin("ΔA at the binding scenario", null=True),
         "share": _number("the term's share of the total variance"),
         "tolerance": _number("the balanced tolerance in unit (null: unbounded)", null=True),
@@ -553,10 +570,12 @@ def _candidate() -> Schema:
         })),
         "budget_left_arcmin": _arcmin("what the stated terms leave of the budget"),
         "sources": _array(source),
+        "technology": _technology(),
         "terms": _array(term, "one row per active term"),
         "unassessed": _array(_object({
             "id": _ref("term_id"),
             "unit": _unit("the tolerances"),
+            "unit_display": _unit_display("the tolerances"),
             "balanced_tolerance": _number("in unit (null: unbounded)", null=True),
             "alone_tolerance": _number("the most it could take alone, in unit (null: no budget "
                                        "left)", null=True),
@@ -594,6 +613,7 @@ def _compare_schema() -> Schema:
                 "tolerance": _number("the balanced tolerance in unit (null: as tolerance_si)",
                                      null=True),
                 "unit": _unit("tolerance"),
+                "unit_display": _unit_display("tolerance"),
                 "unbounded": _boolean("the term cancels: any value meets the requirement"),
             }), "one row per term of gyroreq.terms"),
         }, description="the spec's balanced tolerances"),
@@ -634,6 +654,7 @@ def _simulate_schema() -> Schema:
         "given": _boolean(),
         "value": _number("the value as given, in unit", null=True),
         "unit": _unit("value, as the spec writes it", null=True),
+        "unit_display": _unit_display("value", null=True),
         "simulated_arcmin": _arcmin("RMS of the term simulated alone (null: not --per-term)",
                                     null=True),
         "analytic_arcmin": _arcmin("the analytic ΔA at 1σ", null="the budget is impossible"),
@@ -765,6 +786,7 @@ def _sweep_schema() -> Schema:
         "operating_point": _extend("operating_point"),
         "field": _enum(SWEEP_FIELDS, "the field swept"),
         "unit": _unit("points[].x"),
+        "unit_display": _unit_display("points[].x"),
         "requirement": _or_null(_extend("requirement", {"combine": _ref("combine")}),
                                 "null: the spec states none"),
         "shown_terms": _array(_ref("term_id"), "terms worth a column (≥ 1 % of the largest "

@@ -17,11 +17,27 @@ contract). Templates receive:
     for LaTeX, whether to wrap the table in a compilable document;
 ``scripts``
     for LaTeX, the scripts beyond Latin whose fonts the document needs (:func:`tex_scripts`);
+``paper``
+    ``"a4"`` or ``"letter"`` (``--paper``; by default A4 for ru/uk, letter for en,
+    :func:`paper_size`): the LaTeX page and the HTML print stylesheet's ``@page``;
+``figures``
+    for LaTeX, the figures written beside the ``.tex`` (a folder or ``.zip`` bundle,
+    :mod:`gyroreq.report.bundle`): their paths by name (``contributions`` →
+    ``figures/contributions.pdf``), else empty;
 ``version``
     the gyroreq version;
 
-and the filters ``num`` (significant digits), ``g`` (a value as given), ``pct``
-(fraction → percent), ``link`` (``title|link(url)``: a link in HTML and Markdown only when
+and the filters ``num`` (significant digits), ``g`` (a value as given), ``numg`` (rounded to
+significant digits, then as given), ``pct`` (fraction → percent), each in the report's
+language in Markdown and HTML (a decimal comma and grouped thousands in ru/uk,
+:func:`gyroreq.numbers.localize`; ``lnum``/``lg``/``lnumg``/``lpct`` are the localised forms
+in every format, LaTeX's ``num`` staying locale-neutral), ``unit`` (an ASCII unit as Unicode
+text, ``deg/sqrt(h)`` → ``°/√h``; ru ``°/√ч``), ``qty`` (``{{ t.value|g|qty(t.unit) }}``: the
+number and its unit joined by a no-break space), ``siunit`` (``deg/h`` →
+``\\degree\\per\\hour``) and ``siqty`` (``{{ t.value|siqty(t.unit) }}`` →
+``\\SI{0.01}{\\degree\\per\\hour}``) for siunitx (:mod:`gyroreq.report.unit_text`),
+``codes`` (a translated sentence's `code` spans as ``<code>`` in HTML), ``link``
+(``title|link(url)``: a link in HTML and Markdown only when
 the URL is http(s), else the title as text) and ``safe_url`` (the URL if http(s), else
 None), and, in LaTeX, ``tex`` (escape; applied to every output automatically) and
 ``texurl`` (escape a URL and let it break across lines).
@@ -48,9 +64,10 @@ from pathlib import Path
 from typing import Any, cast
 
 from gyroreq import __version__
-from gyroreq.numbers import format_number
+from gyroreq.numbers import THIN_SPACE, format_number, localize
 from gyroreq.report.formats import spreadsheet_safe
-from gyroreq.report.i18n import Translator
+from gyroreq.report.i18n import LANGUAGES, Translator
+from gyroreq.report.unit_text import NBSP, quantity, siunitx, siunitx_quantity, unit_text
 
 FORMATS = ("md", "html", "tex", "csv", "json", "reqs")
 TEMPLATE_FILES = {"md": "report.md.j2", "html": "report.html.j2", "tex": "report.tex.j2"}
@@ -66,14 +83,27 @@ def template_dir() -> Path:
     return Path(__file__).resolve().parents[2] / "templates"
 
 
-def format_given(value: float | None) -> str:
-    """A value as the user gave it (shortest round-trip form, e.g. 0.01, 1e-05)."""
-    return "—" if value is None else f"{value:g}"
+def format_given(value: float | None, lang: str = "en") -> str:
+    """A value as the user gave it (shortest round-trip form, e.g. 0.01, 1e-05), in
+    ``lang``'s convention (:func:`gyroreq.numbers.localize`)."""
+    return "—" if value is None else localize(f"{value:g}", lang)
 
 
-def format_percent(value: float | None, digits: int = 1) -> str:
-    """A fraction as a percentage (— where there is none)."""
-    return "—" if value is None else f"{100 * value:.{digits}f} %"
+def format_rounded(value: float | None, digits: int = 6, lang: str = "en") -> str:
+    """``value`` rounded to ``digits`` significant digits, then written as given (57, 0.5,
+    9.81675): what ``num(6)|float|g`` wrote before numbers were localised."""
+    if value is None:
+        return "—"
+    text = format_number(value, digits)
+    try:
+        return format_given(float(text), lang)
+    except ValueError:
+        return text
+
+
+def format_percent(value: float | None, digits: int = 1, lang: str = "en", space: str = NBSP) -> str:
+    """A fraction as a percentage (— where there is none), the sign after a no-break space."""
+    return "—" if value is None else f"{localize(f'{100 * value:.{digits}f}', lang)}{space}%"
 
 
 _LATEX_SPECIALS = {
@@ -321,12 +351,107 @@ def _finalize_tex(value: object) -> object:
     return latex_escape(value if value is not None else "")
 
 
+def _lang(context: Any) -> str:
+    """The language of the template rendering ``context`` (its ``lang``; English if none)."""
+    lang = context.get("lang") if context is not None else None
+    return lang if isinstance(lang, str) and lang in LANGUAGES else "en"
+
+
+def _tex_number(text: str) -> Any:
+    """A localised number as LaTeX (its thousands separator a thin space ``\\,``)."""
+    from markupsafe import Markup
+
+    return Markup(r"\,".join(latex_escape(part) for part in text.split(THIN_SPACE)))
+
+
+def _number_filters(fmt: str) -> dict[str, Callable[..., Any]]:
+    """The number and unit filters of ``fmt``, each reading the template's ``lang``.
+
+    Markdown and HTML: ``num``, ``g``, ``numg``, ``pct`` write numbers in the report's
+    language (decimal comma and grouped thousands in ru/uk); ``unit`` writes a unit as
+    Unicode text (:func:`gyroreq.report.unit_text.unit_text`), ``qty`` a number with its unit
+    (``{{ t.value|g|qty(t.unit) }}``: ``0,01 °/ч``, joined by a no-break space). LaTeX:
+    ``num``, ``g``, ``numg``, ``pct`` stay locale-neutral (as they were); ``lnum``, ``lg``,
+    ``lpct`` are the localised ones (thin space ``\\,``), and ``siunit`` (``deg/h`` →
+    ``\\degree\\per\\hour``) and ``siqty`` (``{{ t.value|siqty(t.unit) }}`` →
+    ``\\SI{0.01}{\\degree\\per\\hour}``, the number locale-neutral for siunitx to typeset)
+    write siunitx. Every filter exists in every format (``l*`` = the localised form)."""
+    from functools import partial
+
+    import jinja2
+    from markupsafe import Markup
+
+    local = fmt != "tex"
+
+    def wrap(text: str) -> Any:
+        return text if fmt != "tex" else _tex_number(text)
+
+    @jinja2.pass_context
+    def lnum(context: Any, value: float | None, digits: int = 3) -> Any:
+        return wrap(format_number(value, digits, _lang(context)))
+
+    @jinja2.pass_context
+    def lg(context: Any, value: float | None) -> Any:
+        return wrap(format_given(value, _lang(context)))
+
+    @jinja2.pass_context
+    def lnumg(context: Any, value: float | None, digits: int = 6) -> Any:
+        return wrap(format_rounded(value, digits, _lang(context)))
+
+    @jinja2.pass_context
+    def lpct(context: Any, value: float | None, digits: int = 1) -> Any:
+        return wrap(format_percent(value, digits, _lang(context)))
+
+    @jinja2.pass_context
+    def unit(context: Any, text: str | None) -> str:
+        return unit_text(text, _lang(context))
+
+    @jinja2.pass_context
+    def qty(context: Any, number: object, text: str | None) -> str:
+        shown = number if isinstance(number, str) else format_given(
+            cast(float, number), _lang(context) if local else "en")
+        return quantity(shown, text, _lang(context))
+
+    def siunit(text: str | None) -> Any:
+        return Markup(siunitx(text)) if fmt == "tex" else siunitx(text)
+
+    def siqty(value: float | None, text: str | None, digits: int | None = None) -> Any:
+        if value is None:
+            return "—"
+        number = format_given(value) if digits is None else format_number(value, digits)
+        out = siunitx_quantity(number, text)
+        return Markup(out) if fmt == "tex" else out
+
+    filters: dict[str, Callable[..., Any]] = {
+        "lnum": lnum, "lg": lg, "lnumg": lnumg, "lpct": lpct, "unit": unit, "qty": qty,
+        "siunit": siunit, "siqty": siqty}
+    if local:
+        filters |= {"num": lnum, "g": lg, "numg": lnumg, "pct": lpct}
+    else:
+        filters |= {"num": format_number, "g": format_given, "numg": format_rounded,
+                    "pct": partial(format_percent, space=" ")}
+    return filters
+
+
+def _code_spans(text: object, fmt: str) -> Any:
+    """A translated sentence's `code` spans (term ids, spec fields) as ``<code>`` in HTML (the
+    rest escaped); as written in the other formats."""
+    if fmt != "html":
+        return text
+    from markupsafe import Markup, escape
+
+    parts = str(text).split("`")
+    if len(parts) % 2 == 0:  # an unpaired backtick: no code span
+        return escape(text)
+    return Markup("").join(escape(p) if i % 2 == 0 else Markup("<code>{}</code>").format(p)
+                           for i, p in enumerate(parts))
+
+
 def _configure(env: Any, fmt: str) -> Any:
     from functools import partial
 
-    env.filters["num"] = format_number
-    env.filters["pct"] = format_percent
-    env.filters["g"] = format_given
+    env.filters.update(_number_filters(fmt))
+    env.filters["codes"] = partial(_code_spans, fmt=fmt)
     env.filters["tex"] = latex_escape
     env.filters["texurl"] = latex_url
     env.filters["safe_url"] = safe_url
@@ -369,14 +494,31 @@ def _finalize_md(value: object) -> object:
     return value
 
 
-def _context(document: dict[str, Any], fmt: str, lang: str, standalone: bool) -> dict[str, Any]:
+PAPER_SIZES = ("a4", "letter")
+"""The page sizes of ``--paper``."""
+
+
+def paper_size(paper: str | None, lang: str) -> str:
+    """``paper`` (one of :data:`PAPER_SIZES`), or the default for ``lang``: A4 for ru/uk,
+    letter for en."""
+    if paper is None:
+        return "a4" if lang in ("ru", "uk") else "letter"
+    if paper not in PAPER_SIZES:
+        raise ValueError(f"unknown paper size {paper!r}; expected one of {', '.join(PAPER_SIZES)}")
+    return paper
+
+
+def _context(document: dict[str, Any], fmt: str, lang: str, standalone: bool,
+             paper: str | None = None,
+             figures: Mapping[str, str] | None = None) -> dict[str, Any]:
     tr = Translator(lang)
     plots: dict[str, str] = {}
     if fmt == "html":
         plots = html_plots(document, tr)
     scripts = tex_scripts(document) if fmt == "tex" else frozenset()
     return {"doc": document, "tr": tr, "term_name": tr.term_name, "lang": lang, "plots": plots,
-            "standalone": standalone, "scripts": scripts, "version": __version__}
+            "standalone": standalone, "scripts": scripts, "version": __version__,
+            "paper": paper_size(paper, lang), "figures": dict(figures or {})}
 
 
 PLOT_BUILDERS: dict[str, tuple[str, str]] = {
@@ -1026,12 +1168,15 @@ def _suspended_frames(generator: Any) -> list[Any]:
 
 
 def render(document: dict[str, Any], fmt: str, *, lang: str = "en", standalone: bool = False,
-           template: str | Path | None = None) -> str:
-    """Render ``document`` as ``fmt``; ``template`` is a user's own template (sandboxed)."""
+           template: str | Path | None = None, paper: str | None = None,
+           figures: Mapping[str, str] | None = None) -> str:
+    """Render ``document`` as ``fmt``; ``template`` is a user's own template (sandboxed);
+    ``paper`` and ``figures``: the templates' variables of those names."""
     if template is not None:
         path = Path(template)
         env = _environment(fmt, str(path.resolve().parent), sandboxed=True)
-        return _render_limited(env, path.name, _context(document, fmt, lang, standalone))
+        return _render_limited(env, path.name,
+                               _context(document, fmt, lang, standalone, paper, figures))
     if fmt == "json":
         # allow_nan=False: NaN and ∞ are not JSON; a document must say null (and why)
         return json.dumps(document, indent=2, ensure_ascii=False, allow_nan=False) + "\n"
@@ -1043,4 +1188,5 @@ def render(document: dict[str, Any], fmt: str, *, lang: str = "en", standalone: 
         return render_requirements(document)
     template_name = TEMPLATE_FILES[fmt].replace("report", document.get("kind", "report"), 1)
     env = _environment(fmt)
-    return env.get_template(template_name).render(**_context(document, fmt, lang, standalone))
+    return env.get_template(template_name).render(**_context(document, fmt, lang, standalone,
+                                                             paper, figures))

@@ -22,7 +22,8 @@ import numpy as np
 
 from gyroreq import __version__
 from gyroreq.numbers import ARCMIN, ARCSEC
-from gyroreq.report.document import operating_point_document
+from gyroreq.report.document import operating_point_document, technology_document
+from gyroreq.report.unit_text import display
 from gyroreq.terms import TERM_BY_ID, term_index
 
 if TYPE_CHECKING:
@@ -72,6 +73,7 @@ def simulation_document(sim: SpecSimulation) -> dict[str, Any]:
             "given": row.given,
             "value": row.value,
             "unit": row.unit,
+            "unit_display": display(row.unit),
             "simulated_arcmin": simulated,
             "analytic_arcmin": analytic(row.azimuth_error / level),
             "expected_sigma_arcmin": expected,
@@ -100,6 +102,7 @@ def simulation_document(sim: SpecSimulation) -> dict[str, Any]:
         "name": budget.name,
         "notes": budget.notes,
         "file": budget.file,
+        "technology": technology_document(budget.technology),
         "runs": sim.runs,
         "seed": sim.seed,
         "rate_hz": sim.rate_hz,

@@ -6,7 +6,8 @@ from typing import TYPE_CHECKING, Any
 
 from gyroreq import __version__
 from gyroreq.numbers import ARCMIN
-from gyroreq.report.document import operating_point_document, sigma_label
+from gyroreq.report.document import operating_point_document, sigma_label, technology_document
+from gyroreq.report.unit_text import display
 from gyroreq.terms import TERM_IDS, TERMS
 
 if TYPE_CHECKING:
@@ -31,10 +32,12 @@ def sweep_document(sweep: Sweep) -> dict[str, Any]:
         "name": spec.name,
         "notes": spec.notes,
         "file": spec.file,
+        "technology": technology_document(spec.technology),
         "statistical_level": sigma_label(req.sigma if req else 1),
         "operating_point": operating_point_document(spec),
         "field": sweep.field,
         "unit": sweep.unit,
+        "unit_display": display(sweep.unit),
         "requirement": None if req is None else {"azimuth_arcmin": req.azimuth / ARCMIN,
                                                  "combine": req.combine, "sigma": req.sigma},
         "shown_terms": sweep.shown_terms,

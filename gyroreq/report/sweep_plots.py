@@ -10,7 +10,7 @@ from gyroreq.report.plot_text import plain
 
 def sweep_svgs(doc: dict[str, Any], tr: Translator) -> dict[str, str]:
     """{"sweep": SVG} drawn from the document's points (log ΔA; log x when log-spaced)."""
-    from gyroreq.report.plots import STYLE, figure_svg, pyplot, term_color
+    from gyroreq.report.plots import STYLE, figure_svg, localize_svg, pyplot, term_color
 
     plt = pyplot()
     xs = [p["x"] for p in doc["points"]]
@@ -23,10 +23,11 @@ def sweep_svgs(doc: dict[str, Any], tr: Translator) -> dict[str, str]:
         for tid in doc["shown_terms"]:  # a zero is masked (a gap), never clamped onto the log axis
             ax.plot(xs, [p["terms"][tid] if p["terms"][tid] > 0 else float("nan")
                          for p in doc["points"]], lw=1, color=term_color(tid),
-                    label=f"{tid.split('.')[0]}: {tr.term_name(tid)}")
+                    label=f"{tr('plot_group_' + tid.split('.')[0])}: {tr.term_name(tid)}")
         if doc["requirement"]:
             target = doc["requirement"]["azimuth_arcmin"]
-            ax.axhline(target, color="#d62728", ls="--", lw=1, label=tr("plot_target", target=f"{target:g}"))
+            ax.axhline(target, color="#d62728", ls="--", lw=1,
+                       label=tr("plot_target", target=tr.given(target)))
             for a, b in zip(doc["points"], doc["points"][1:], strict=False):  # verdict crossings
                 if a["met"] is not None and b["met"] is not None and a["met"] != b["met"]:
                     ax.axvline((a["x"] + b["x"]) / 2, color="#7f7f7f", ls=":", lw=1)
@@ -34,7 +35,7 @@ def sweep_svgs(doc: dict[str, Any], tr: Translator) -> dict[str, str]:
         if positive and xs[-1] / xs[0] > 20:
             ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel(plain(f"{doc['field']}, {doc['unit']}"))
-        ax.set_ylabel(tr("plot_delta_a", level=doc["statistical_level"]))
+        ax.set_xlabel(plain(f"{tr.field(doc['field'])}, {tr.unit(doc['unit'])}"))
+        ax.set_ylabel(tr("plot_delta_a", level=tr.level(doc["statistical_level"])))
         ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # outside the data
-        return {"sweep": figure_svg(fig)}
+        return {"sweep": localize_svg(figure_svg(fig), tr)}
