@@ -264,12 +264,21 @@ def _short(value: object) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
-def op_replace_value(rng: random.Random, text: str, m: Mutant) -> str | None:
+def _pick_key(rng: random.Random, text: str) -> tuple[list[str], int, re.Match[str]] | None:
+    """The text's lines, and one mapping key's line and match, drawn at random (None: no key)."""
     lines = text.split("\n")
     keys = _key_lines(lines)
     if not keys:
         return None
     i, match = rng.choice(keys)
+    return lines, i, match
+
+
+def op_replace_value(rng: random.Random, text: str, m: Mutant) -> str | None:
+    picked = _pick_key(rng, text)
+    if picked is None:
+        return None
+    lines, i, match = picked
     value = hostile(rng, m.long_values)
     end = _block_end(lines, i)
     prefix = match["indent"] + (match["dash"] or "") + match["key"] + ": "
@@ -354,11 +363,10 @@ def op_swap_type(rng: random.Random, text: str, m: Mutant) -> str | None:
 
 
 def op_delete_key(rng: random.Random, text: str, m: Mutant) -> str | None:
-    lines = text.split("\n")
-    keys = _key_lines(lines)
-    if not keys:
+    picked = _pick_key(rng, text)
+    if picked is None:
         return None
-    i, match = rng.choice(keys)
+    lines, i, match = picked
     end = _block_end(lines, i)
     if match["dash"]:  # keep the list item: drop only this key's block
         lines[i:end] = [match["indent"] + match["dash"] + "x-deleted: 1"] if rng.random() < 0.3 else []
@@ -369,11 +377,10 @@ def op_delete_key(rng: random.Random, text: str, m: Mutant) -> str | None:
 
 
 def op_duplicate_key(rng: random.Random, text: str, m: Mutant) -> str | None:
-    lines = text.split("\n")
-    keys = _key_lines(lines)
-    if not keys:
+    picked = _pick_key(rng, text)
+    if picked is None:
         return None
-    i, match = rng.choice(keys)
+    lines, i, match = picked
     end = _block_end(lines, i)
     block = lines[i:end]
     if match["dash"]:
@@ -389,11 +396,10 @@ def op_duplicate_key(rng: random.Random, text: str, m: Mutant) -> str | None:
 
 
 def op_rename_key(rng: random.Random, text: str, m: Mutant) -> str | None:
-    lines = text.split("\n")
-    keys = _key_lines(lines)
-    if not keys:
+    picked = _pick_key(rng, text)
+    if picked is None:
         return None
-    i, match = rng.choice(keys)
+    lines, i, match = picked
     key = match["key"]
     new = rng.choice((key + "x", key.upper(), key[:-1], key.replace("e", "е", 1),
                       key.replace("a", "а", 1), key + " ", "\u200b" + key, key + "\u200b",
@@ -459,11 +465,10 @@ def op_scale_number(rng: random.Random, text: str, m: Mutant) -> str | None:
 
 
 def op_unicode(rng: random.Random, text: str, m: Mutant) -> str | None:
-    lines = text.split("\n")
-    keys = _key_lines(lines)
-    if not keys:
+    picked = _pick_key(rng, text)
+    if picked is None:
         return None
-    i, match = rng.choice(keys)
+    lines, i, match = picked
     line = lines[i]
     pos = rng.randrange(match.start("key"), len(line) + 1)
     char = rng.choice(("\u202e", "\u200b", "\u200f", "\ufeff", "\u00a0", "\u3000", "\u0301", "е", "а",
