@@ -44,9 +44,16 @@ def stdin(monkeypatch: pytest.MonkeyPatch):
 
 # ------------------------------------------------------------------- Ctrl-C
 
+def interruptible() -> None:
+    """In the child: SIGINT back to its default. A test run in the background (nohup, '&' in a
+    script) inherits SIGINT ignored, and Python then keeps ignoring it, as a shell job should."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _interrupt(args: list[str], after: float, cwd: Path) -> tuple[int, str]:
     proc = subprocess.Popen([sys.executable, "-m", "gyroreq", *args], cwd=cwd,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=interruptible)
     time.sleep(after)
     assert proc.poll() is None, "the command ended before the interrupt; give it more work"
     proc.send_signal(signal.SIGINT)

@@ -209,9 +209,11 @@ def test_17_ctrl_c_is_one_line(tmp_path):
     """Before: Ctrl-C printed a 29-line traceback."""
     import signal
 
+    from test_cli_conventions import interruptible
+
     proc = subprocess.Popen([sys.executable, "-m", "gyroreq", "simulate", str(CYCLONE4), "--runs",
                              "200000", "--no-progress", "-o", str(tmp_path / "x.json")],
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, preexec_fn=interruptible)
     time.sleep(3)
     proc.send_signal(signal.SIGINT)
     assert proc.wait(timeout=60) == 130
