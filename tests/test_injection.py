@@ -182,7 +182,9 @@ def test_template_size_limit_keeps_memory_small(tmp_path):
         proc.returncode = os.waitstatus_to_exitcode(status)
         err = proc.stderr.read().decode() if proc.stderr else ""
     assert proc.returncode == 2, err
-    assert usage.ru_maxrss < 400_000, usage.ru_maxrss  # KiB: the 40 MB string and Python
+    # KiB: Python with its imports, the 40 MB string and what jinja makes of it; measured
+    # 0.3-0.7 GB across runs, against the 3 GB of the unguarded render
+    assert usage.ru_maxrss < 1_000_000, usage.ru_maxrss
     assert "template error: a string of over 50000000 characters" in err
 
 
