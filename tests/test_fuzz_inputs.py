@@ -24,7 +24,7 @@ from typing import Any
 import pytest
 import yaml
 from conftest import ROOT, one_line
-from fuzz.mutate import NUMBER_TEXTS, RAW_SNIPPETS, UNITS, WORDS
+from fuzz.mutate import NUMBER_TEXTS, RAW_SNIPPETS, UNITS, WORDS, field_paths, value_at
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
@@ -268,23 +268,6 @@ new_keys = st.one_of(st.sampled_from(KEYS), st.text(max_size=10),
                      st.sampled_from(("a\nb", "\x1b[31m", "x" * 300, "", " ", "<<", "~")))
 
 
-def _paths(data: object, path: tuple[Any, ...] = ()) -> list[tuple[Any, ...]]:
-    out = [path] if path else []
-    if isinstance(data, dict):
-        for key, value in data.items():
-            out += _paths(value, (*path, key))
-    elif isinstance(data, list):
-        for index, value in enumerate(data):
-            out += _paths(value, (*path, index))
-    return out
-
-
-def _parent(data: Any, path: tuple[Any, ...]) -> Any:
-    for part in path[:-1]:
-        data = data[part]
-    return data
-
-
 PLACEHOLDER = "FUZZ-PLACEHOLDER"
 
 
@@ -297,9 +280,9 @@ def mutated_documents(draw: st.DrawFn) -> tuple[Path, str, str]:
 
     source = draw(st.sampled_from(sorted(DOCUMENTS)))
     data = copy.deepcopy(DOCUMENTS[source])
-    paths = _paths(data)
+    paths = field_paths(data)
     path = draw(st.sampled_from(paths))
-    parent, key = _parent(data, path), path[-1]
+    parent, key = value_at(data, path[:-1]), path[-1]
     op = draw(st.sampled_from(("replace", "replace", "replace", "raw", "delete", "rename",
                                "duplicate", "alias")))
     raw = None
@@ -318,7 +301,7 @@ def mutated_documents(draw: st.DrawFn) -> tuple[Path, str, str]:
         parent[key] = shared
         other = draw(st.sampled_from(paths))
         with contextlib.suppress(KeyError, IndexError, TypeError):
-            _parent(data, other)[other[-1]] = shared
+            value_at(data, other[:-1])[other[-1]] = shared
     text = yaml.safe_dump(data, sort_keys=False, allow_unicode=draw(st.booleans()), width=10**6)
     if raw is not None:
         text = text.replace(PLACEHOLDER, raw)

@@ -287,18 +287,20 @@ def op_replace_value(rng: random.Random, text: str, m: Mutant) -> str | None:
     return "\n".join(lines)
 
 
-def _paths(data: object, path: tuple[object, ...] = ()) -> list[tuple[object, ...]]:
+def field_paths(data: object, path: tuple[object, ...] = ()) -> list[tuple[object, ...]]:
+    """Every path (keys and list indexes) into a parsed YAML document, parents first."""
     out = [path] if path else []
     if isinstance(data, dict):
         for key, value in data.items():
-            out += _paths(value, (*path, key))
+            out += field_paths(value, (*path, key))
     elif isinstance(data, list):
         for index, value in enumerate(data):
-            out += _paths(value, (*path, index))
+            out += field_paths(value, (*path, index))
     return out
 
 
-def _get(data: Any, path: tuple[object, ...]) -> Any:
+def value_at(data: Any, path: tuple[object, ...]) -> Any:
+    """The value at ``path`` in a parsed document."""
     for part in path:
         data = data[part]
     return data
@@ -321,25 +323,25 @@ def _dump(rng: random.Random, data: object) -> str:
 
 def op_replace_data(rng: random.Random, text: str, m: Mutant) -> str | None:
     data = _parse(text)
-    paths = _paths(data)
+    paths = field_paths(data)
     if not paths:
         return None
     path = rng.choice(paths)
     value = hostile(rng, m.long_values)
     if isinstance(value, Raw):
         value = str(value)  # a string here: the raw forms go in by the text operators
-    _get(data, path[:-1])[path[-1]] = value
+    value_at(data, path[:-1])[path[-1]] = value
     m.steps.append(f"set {'.'.join(map(str, path))} to {_short(value)}")
     return _dump(rng, data)
 
 
 def op_swap_type(rng: random.Random, text: str, m: Mutant) -> str | None:
     data = _parse(text)
-    paths = _paths(data)
+    paths = field_paths(data)
     if not paths:
         return None
     path = rng.choice(paths)
-    old = _get(data, path)
+    old = value_at(data, path)
     choices: list[tuple[str, object]] = [("a list of it", [old]), ("{value: it}", {"value": old}),
                                          ("its string", str(old)), ("null", None)]
     if isinstance(old, str):
@@ -357,7 +359,7 @@ def op_swap_type(rng: random.Random, text: str, m: Mutant) -> str | None:
         choices.append(("its first value", next(iter(old.values()))))
         choices.append(("its keys", list(old)))
     what, new = rng.choice(choices)
-    _get(data, path[:-1])[path[-1]] = new
+    value_at(data, path[:-1])[path[-1]] = new
     m.steps.append(f"swap {'.'.join(map(str, path))} for {what}")
     return _dump(rng, data)
 
@@ -658,7 +660,7 @@ def datasheet_invocations(rng: random.Random, mutant: Path, out: Path,
 def set_invocations(rng: random.Random, original: Path, out: Path, commands: Sequence[str],
                     long_values: list[str]) -> tuple[list[Invocation], str]:
     data = _parse(original.read_text(encoding="utf-8"))
-    fields = [".".join(map(str, p)) for p in _paths(data) if not any(isinstance(x, int) for x in p)]
+    fields = [".".join(map(str, p)) for p in field_paths(data) if not any(isinstance(x, int) for x in p)]
     fields += ["gyro.bias_repeatability", "accel.scale_factor", "site.gravity", "nope.nope", "a..b",
                "", "sensors", "sensors.gyro", "candidates", "x" * 200, "site.latitude.x"]
     name = rng.choice(fields)
