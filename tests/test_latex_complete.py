@@ -368,3 +368,21 @@ def test_units_are_typeset_by_siunitx_and_labels_follow_the_technology(capsys):
     assert "output-decimal-marker={,}" in tex
     mems = Translator("ru").group_label("gyro", {"gyro": "MEMS"})
     assert mems in tex and Translator("ru").group_label("gyro", {"gyro": "RLG"}) not in tex
+
+
+@needs_poppler
+def test_simulation_figures_are_in_the_reports_language(tmp_path, capsys):
+    """The PDF histogram of `simulate` is labelled in --lang (it fell back to English)."""
+    from gyroreq.report.pdf_figures import pdf_figures
+
+    assert main(["simulate", str(ROOT / "specs" / "cyclone4.yaml"), "--runs", "20",
+                 "--no-progress", "--format", "json"]) in (0, 1)
+    document = json.loads(capsys.readouterr().out)
+    for lang in ("ru", "en"):
+        pdf = tmp_path / f"hist-{lang}.pdf"
+        pdf.write_bytes(pdf_figures(document, lang)["histogram"])
+        text = " ".join(subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True,
+                                       text=True, check=True).stdout.split())
+        assert " ".join(Translator(lang)("sim_plot_runs").split()) in text
+        other = "en" if lang == "ru" else "ru"
+        assert " ".join(Translator(other)("sim_plot_runs").split()) not in text

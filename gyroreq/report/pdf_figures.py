@@ -225,18 +225,18 @@ def budget_figures(doc: dict[str, Any], tr: Translator) -> dict[str, bytes]:
     return {name: out[name] for name in BUDGET_FIGURES if name in out}
 
 
-def histogram(doc: dict[str, Any]) -> bytes:
+def histogram(doc: dict[str, Any], tr: Translator) -> bytes:
     """A simulation's distribution of ΔA with the analytic 1σ and 3σ marks."""
     from gyroreq.report.simulation_plots import histogram_axes
 
     plt = pyplot()
     with plt.rc_context(PDF_STYLE):
         fig, ax = plt.subplots(figsize=(WIDTH_IN, 3.4))
-        histogram_axes(ax, doc)
+        histogram_axes(ax, doc, tr)
     return pdf_bytes(fig)
 
 
-def noise_study(doc: dict[str, Any]) -> bytes:
+def noise_study(doc: dict[str, Any], tr: Translator) -> bytes:
     """A(t) of the noise study's first record per method, one panel per noise scenario."""
     from gyroreq.report.simulation_plots import noise_axes
 
@@ -247,15 +247,16 @@ def noise_study(doc: dict[str, Any]) -> bytes:
                                  figsize=(WIDTH_IN, 3.2 * len(study["scenarios"])),
                                  layout="constrained")
         for ax, scenario in zip(axes[:, 0], study["scenarios"], strict=True):
-            noise_axes(ax, scenario, study["target_arcmin"])
+            noise_axes(ax, scenario, study["target_arcmin"], tr)
     return pdf_bytes(fig)
 
 
-def simulation_figures(doc: dict[str, Any]) -> dict[str, bytes]:
-    """A simulation's figures (the HTML page's): the histogram, and the noise study's A(t)."""
-    out = {"histogram": histogram(doc)} if doc.get("histogram") else {}
+def simulation_figures(doc: dict[str, Any], tr: Translator) -> dict[str, bytes]:
+    """A simulation's figures (the HTML page's): the histogram, and the noise study's A(t),
+    labelled in ``tr``'s language."""
+    out = {"histogram": histogram(doc, tr)} if doc.get("histogram") else {}
     if doc.get("noise_study"):
-        out["noise"] = noise_study(doc)
+        out["noise"] = noise_study(doc, tr)
     return out
 
 
@@ -266,5 +267,5 @@ def pdf_figures(document: dict[str, Any], lang: str = "en") -> dict[str, bytes]:
     if kind == "report":
         return budget_figures(document, Translator(lang))
     if kind == "simulate":
-        return simulation_figures(document)
+        return simulation_figures(document, Translator(lang))
     return {}
