@@ -1271,7 +1271,6 @@ def simulate_chunk(task: ChunkTask) -> np.ndarray:
 def monte_carlo(op: OperatingPoint, levels: ErrorLevels, runs: int, seed: int,
                 rate_hz: float = DEFAULT_RATE_HZ, *, workers: int | None = None,
                 chunk_bytes: int = CHUNK_BYTES, progress: Progress | None = None,
-                progress_offset: int = 0, progress_total: int | None = None,
                 options: ModelOptions | None = None, executor: Executor | None = None) -> np.ndarray:
     """Azimuth errors (rad) of ``runs`` simulated alignments with errors drawn at ``levels``.
 
@@ -1288,7 +1287,6 @@ def monte_carlo(op: OperatingPoint, levels: ErrorLevels, runs: int, seed: int,
     """
     return _monte_carlo(op, levels, runs, seed, rate_hz, (), workers=workers,
                         chunk_bytes=chunk_bytes, progress=progress,
-                        progress_offset=progress_offset, progress_total=progress_total,
                         options=options, executor=executor)[0]
 
 
@@ -1314,8 +1312,7 @@ def monte_carlo_terms(op: OperatingPoint, levels: ErrorLevels, runs: int, seed: 
 def _monte_carlo(op: OperatingPoint, levels: ErrorLevels, runs: int, seed: int, rate_hz: float,
                  terms: tuple[str, ...], *, workers: int | None, chunk_bytes: int,
                  progress: Progress | None, options: ModelOptions | None,
-                 executor: Executor | None, progress_offset: int = 0,
-                 progress_total: int | None = None) -> np.ndarray:
+                 executor: Executor | None) -> np.ndarray:
     """(1 + len(terms), runs) azimuth errors: the chunks of :func:`simulate_chunk`, in run order."""
     options = ModelOptions() if options is None else options
     if runs < 1:
@@ -1326,14 +1323,13 @@ def _monte_carlo(op: OperatingPoint, levels: ErrorLevels, runs: int, seed: int, 
     per_chunk = max(1, min(runs, chunk_bytes // (8 * (grid.samples + 1))))
     tasks = ChunkTasks(op, levels, seed, runs, per_chunk, float(rate_hz), options, terms)
     executor = executor or LocalExecutor(workers or default_workers())
-    total = progress_total if progress_total is not None else runs
     results = np.empty((1 + len(terms), runs))
     done = 0
     for task, values in zip(tasks, executor.map(simulate_chunk, tasks), strict=True):
         results[:, task.start:task.stop] = values
         done += task.stop - task.start
         if progress is not None:
-            progress(progress_offset + done, total)
+            progress(done, runs)
     return results
 
 

@@ -799,7 +799,14 @@ the (T, cases, components, factors) arrays)."""
 
 def sensitivities(op: OperatingPoint, options: ModelOptions) -> np.ndarray:
     """s_i of the strict model, in the order of :data:`gyroreq.terms.TERMS`: the worst case."""
-    return _worst_over_time(op, options, np.array([op.alignment_time]))[0][0]
+    return _worst_at(op, options)[0][0].copy()
+
+
+@lru_cache(maxsize=256)
+def _worst_at(op: OperatingPoint, options: ModelOptions) -> tuple[np.ndarray, list[Refinement]]:
+    """:func:`_worst_over_time` at the operating point's own alignment time, memoised: the
+    sensitivities and :func:`evaluation` (the validity check) share one worst-case search."""
+    return _worst_over_time(op, options, np.array([op.alignment_time]))
 
 
 def sensitivities_over_time(op: OperatingPoint, options: ModelOptions,
@@ -1008,7 +1015,7 @@ def evaluation(op: OperatingPoint, options: ModelOptions) -> tuple[tuple[Case, .
     if not heading_grid(op, algorithm):
         base = _linearized(timeless, algorithm, None)
         return base.cases, base.lin
-    first, second = _worst_over_time(op, options, np.array([op.alignment_time]))[1][0]
+    first, second = _worst_at(op, options)[1][0]
     return _refined(timeless, algorithm, first, second)
 
 
