@@ -17,6 +17,7 @@ from pathlib import Path
 import pytest
 from browser import ARTIFACTS, chromium, needs_chromium
 from conftest import ROOT
+from test_latex_complete import page_size
 
 from gyroreq.cli import main
 from gyroreq.report.i18n import Translator
@@ -50,12 +51,6 @@ def pages(pdf: Path) -> list[str]:
     return [subprocess.run(["pdftotext", "-layout", "-f", str(k), "-l", str(k), str(pdf), "-"],
                            capture_output=True, text=True, check=True).stdout
             for k in range(1, count + 1)]
-
-
-def page_size(pdf: Path) -> tuple[int, int]:
-    info = subprocess.run(["pdfinfo", str(pdf)], capture_output=True, text=True, check=True).stdout
-    w, h = re.search(r"^Page size:\s+([\d.]+) x ([\d.]+) pts", info, re.M).groups()
-    return round(float(w)), round(float(h))
 
 
 @pytest.mark.parametrize(("spec", "lang", "most_pages"), [
