@@ -82,6 +82,11 @@ class NoiseStudyConfig:
     target: float = 3 * 60 * ARCSEC
     chunk: int = 4
 
+    def record_shape(self) -> tuple[int, int]:
+        """(increments per record, A(t) outputs per record) on this study's time grid."""
+        samples = TimeGrid.for_duration(self.duration, self.rate_hz).samples
+        return samples, samples // max(1, round(self.rate_hz / self.output_rate_hz))
+
     @property
     def published(self) -> dict[str, float]:
         """The paper's own figures for the study (:data:`PAPER`), shown beside the simulated ones."""

@@ -174,8 +174,8 @@ def _check_noise_study(spec: Spec, args: argparse.Namespace) -> None:
     from gyroreq.analyses.resources import check_noise_study
 
     config = _noise_config(spec, args)
-    check_noise_study(config.realisations, int(config.duration * config.output_rate_hz) + 1,
-                      int(config.duration * config.rate_hz) + 1, config.chunk, len(METHODS))
+    samples, outputs = config.record_shape()
+    check_noise_study(config.realisations, outputs, samples, config.chunk, len(METHODS))
 
 
 def _noise_study(spec: Spec, args: argparse.Namespace) -> dict[str, Any]:

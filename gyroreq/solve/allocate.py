@@ -724,6 +724,13 @@ class RawSolution:
     ceiling_dual: np.ndarray
 
 
+def equal_share(norm: _Normalised, q: int) -> np.ndarray:
+    """y_i = (min_k c_k / n)^(1/q) for every free term: the same share of the tightest budget
+    (a starting point and a scale for Clarabel, before bounds)."""
+    n = norm.w.size
+    return np.full(n, (max(float(np.min(norm.capacity)), 1e-300) / n) ** (1.0 / q))
+
+
 WORKING_SET = 24
 """The most scenario budgets Clarabel sees at once; more are generated as they bind."""
 
@@ -746,10 +753,8 @@ def solve_clarabel_raw(norm: _Normalised, combine: Combine, objective: Objective
     if k_all <= WORKING_SET:
         return solve_all_scenarios(norm, combine, objective, start, **settings)
     q = budget_exponent(combine)
-    n = norm.w.size
-    share = (max(float(np.min(norm.capacity)), 1e-300) / n) ** (1.0 / q)
-    guess = np.clip(np.full(n, share), norm.lo, np.minimum(norm.hi, NO_CEILING)) if start is None \
-        else start
+    guess = np.clip(equal_share(norm, q), norm.lo, np.minimum(norm.hi, NO_CEILING)) \
+        if start is None else start
 
     def usage(y: np.ndarray) -> np.ndarray:
         return np.sum((norm.r * y) ** q, axis=1) / np.maximum(norm.capacity, 1e-300)
@@ -786,8 +791,8 @@ def solve_all_scenarios(norm: _Normalised, combine: Combine, objective: Objectiv
     import cvxpy as cp
 
     n = norm.w.size
-    share = (max(float(np.min(norm.capacity)), 1e-300) / n) ** (1.0 / budget_exponent(combine))
-    central = np.clip(np.full(n, share), np.maximum(norm.lo, 1e-300), np.minimum(norm.hi, NO_CEILING))
+    central = np.clip(equal_share(norm, budget_exponent(combine)), np.maximum(norm.lo, 1e-300),
+                      np.minimum(norm.hi, NO_CEILING))
     scale, tried_central, status = np.ones(n), False, ""
     if start is not None:
         scale = np.clip(start, np.maximum(norm.lo, 1e-300), np.minimum(norm.hi, NO_CEILING))
