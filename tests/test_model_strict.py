@@ -299,7 +299,8 @@ def test_sensitivities_over_time_equal_one_time_at_a_time(name):
 def test_sensitivities_over_time_refine_each_group_of_times_apart():
     # With turns of 60 s the dwells' weights change with T, and with them the headings of the
     # maxima: the times fall into several groups, each refined around its own headings.
-    op = OP.with_(procedure=named_procedure("4", index_time=60.0))
+    # (all three gyros levelled: the z gyro's uncancelled bias makes the maxima move)
+    op = OP.with_(procedure=named_procedure("4", index_time=60.0), vertical="measured")
     options = ModelOptions(in_run="random_walk")
     times = np.geomspace(400.0, 20000.0, 15)
     keys = strict._worst_over_time(op, options, times)[1]

@@ -41,10 +41,13 @@ OPTIONS = ModelOptions(axes="rss", quantization="sigma")
 
 
 def op_with(name: str, *, heading: float | None = 30 * DEG, tilt: float = 0.0,
-            configuration: str = "three-axis", index_time: float = TAU) -> OperatingPoint:
+            configuration: str = "three-axis", index_time: float = TAU,
+            vertical: str | None = "measured") -> OperatingPoint:
+    """The case-axis table; the three-axis estimator levels all three gyros unless told
+    (``vertical``: the closed forms below are those of the measured vertical rate)."""
     return OperatingPoint(latitude=LAT, alignment_time=T, max_tilt=tilt, heading=heading,
                           configuration=configuration, gravity=9.80,
-                          procedure=named_procedure(name, index_time))
+                          procedure=named_procedure(name, index_time), vertical=vertical)
 
 
 def s(op: OperatingPoint, term: str, options: ModelOptions = OPTIONS) -> float:

@@ -84,10 +84,11 @@ TERMS = [  # (term, in-run law): every term that does not cancel
 CASES = [(cfg, name, term, law) for cfg, name in PROCEDURES for term, law in TERMS]
 
 
-def operating_point(configuration, name, tilt=TILT, heading=HEADING):
+def operating_point(configuration, name, tilt=TILT, heading=HEADING, table="case",
+                    vertical=None):
     return OperatingPoint(latitude=LAT, alignment_time=T, max_tilt=tilt, heading=heading,
                           configuration=configuration, gravity=9.81,
-                          procedure=named_procedure(name, TAU))
+                          procedure=named_procedure(name, TAU), table=table, vertical=vertical)
 
 
 def dwell(name):
@@ -233,8 +234,9 @@ def test_constant_biases_cancel(configuration, name, tilt):
 
 
 def test_bias_on_the_turn_axis_does_not_cancel_through_the_tilt():
-    """Three-axis, tilted: the z gyro is not modulated; its bias leaks as b_z·sin θ."""
-    op = operating_point("three-axis", "4")
+    """Three-axis, tilted, all three gyros levelled: the z gyro is not modulated; its bias
+    leaks as b_z·sin θ."""
+    op = operating_point("three-axis", "4", vertical="measured")
     errors = monte_carlo(op, LEVELS.only("gyro.bias_repeatability"), 400, seed=9, rate_hz=RATE)
     expected = analytic_sigma(op, "gyro.bias_repeatability", "ramp", VALUES["gyro.bias_repeatability"])
     assert expected == pytest.approx(VALUES["gyro.bias_repeatability"] * math.sin(TILT) / W, rel=0.05)

@@ -579,12 +579,20 @@ def azimuth_from_means(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray, 
 
     ``means[:, p, 0]`` the gyros' and ``means[:, p, 1]`` the accelerometers' mean outputs over
     dwell p (one position: P = 1). One position: :func:`estimate_azimuth` against
-    :func:`true_azimuth`; a multi-position procedure: the dwells demodulated
-    (:func:`demodulate`), :func:`estimate_case_azimuth` against :func:`true_case_azimuth`.
-    The estimator is :func:`gyroreq.model.estimator` of ``options``.
+    :func:`true_azimuth`; a turned triad: the procedure's estimator on the dwells
+    (:func:`gyroreq.model.alignment.azimuth_from_dwells`: its table and vertical rate); one
+    turned gyro: the dwells demodulated (:func:`demodulate`), :func:`estimate_case_azimuth`;
+    both against :func:`true_case_azimuth`. The estimator is :func:`gyroreq.model.estimator`
+    of ``options``.
     """
     algorithm = estimator(op, options)
-    if op.procedure.indexed:
+    if op.procedure.indexed and op.configuration == "three-axis":
+        estimate = alignment.azimuth_from_dwells(
+            means[:, :, 0, :], means[:, :, 1, :], op.procedure.angles, op.gravity,
+            op.horizontal_earth_rate, op.vertical_earth_rate, algorithm, op.table,
+            op.vertical_rate_source)
+        truth_az = true_case_azimuth(op, pitch, roll)
+    elif op.procedure.indexed:
         rate = demodulate(op.procedure, op.configuration, means[:, :, 0, :])
         force = demodulate(op.procedure, op.configuration, means[:, :, 1, :])
         truth_az = true_case_azimuth(op, pitch, roll)
@@ -682,18 +690,31 @@ class DwellSchedule:
         return self.procedure.positions * self.grid.samples
 
 
-def dwell_truths(rate_case: np.ndarray, force_case: np.ndarray,
-                 angle: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
+def dwell_truths(rate_case: np.ndarray, force_case: np.ndarray, angle: np.ndarray | float,
+                 leveling: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Error-free body-frame ω_b and f_b of a dwell at turntable angle β (per run or one).
 
     The unit turned by β about the case z axis reads v_b = R_z(β)ᵀ·v_c of the case-frame
-    truths v_c (:func:`true_outputs` at the case attitude); β is the commanded angle plus
-    the stop's angle error, applied exactly, not linearised (docs/model.md,
-    "Multi-position alignment"; :meth:`gyroreq.model.strict.Linearization.at_position`).
+    truths v_c (:func:`true_outputs` at the case attitude). On a levelled table (``leveling``:
+    each run's L = R_y(θ)R_x(γ), (runs, 3, 3)) the turn is about the local vertical: the unit
+    reads ω_b = Lᵀ·R_z(β)ᵀ·L·ω_c, and the same specific force at every dwell. β is the
+    commanded angle plus the stop's angle error, applied exactly, not linearised
+    (docs/model.md, "Multi-position alignment";
+    :meth:`gyroreq.model.strict.Linearization.at_position`).
     """
     runs = rate_case.shape[0]
     rz = alignment.rot_z(np.broadcast_to(np.asarray(angle, dtype=float), (runs,)))
+    if leveling is not None:
+        level = np.einsum("rij,rj->ri", leveling, rate_case)
+        return np.einsum("rji,rj->ri", leveling, np.einsum("rj,rjk->rk", level, rz)), force_case
     return np.einsum("rj,rjk->rk", rate_case, rz), np.einsum("rj,rjk->rk", force_case, rz)
+
+
+def table_leveling(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray) -> np.ndarray | None:
+    """Each run's L = R_y(θ)R_x(γ) when a triad turns on a levelled table, else None."""
+    if op.table != "levelled" or op.configuration != "three-axis":
+        return None
+    return alignment.rot_y(np.asarray(pitch, float)) @ alignment.rot_x(np.asarray(roll, float))
 
 
 def _dwell_start(triad: TriadErrors, truth: np.ndarray, axis: int, force: np.ndarray | None, total: float,
@@ -830,9 +851,10 @@ def simulate_indexed_runs(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarra
     if record is not None:
         for s, triad in enumerate(triads):
             record.note_densities(s, triad, schedule.total)
+    leveling = table_leveling(op, pitch, roll)
     for p, stop in enumerate(procedure.stops()):
         rate_b, force_b = dwell_truths(rate_case, force_case,
-                                       procedure.angles[p] + table.stop_angle(stop))
+                                       procedure.angles[p] + table.stop_angle(stop), leveling)
         steps = table.bias_steps(stop)
         for s, (triad, truth) in enumerate(zip(triads, (rate_b, force_b), strict=True)):
             for axis in sensor_axes(op.configuration):
@@ -996,12 +1018,13 @@ def alone_means(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray, alone: 
     table = alone.turntable or TurnErrors.zeros(runs, procedure.turns)
     triads = (alone.gyro, alone.accel)
     means = np.zeros((runs, len(starts), 2, 3))
+    leveling = table_leveling(op, pitch, roll)
     for p, stop in enumerate(stops):
         steps: np.ndarray | None = None
         rate_b, force_b = rate_case, force_case
         if procedure.indexed:
             rate_b, force_b = dwell_truths(rate_case, force_case,
-                                           procedure.angles[p] + table.stop_angle(stop))
+                                           procedure.angles[p] + table.stop_angle(stop), leveling)
             steps = table.bias_steps(stop)
         for s, (triad, truth) in enumerate(zip(triads, (rate_b, force_b), strict=True)):
             drawn = float(record.white_density[s])
@@ -1427,7 +1450,7 @@ def _fixed_phase_quantization_dwells(lin: strict.Linearization, term_id: str, pu
     variance = np.zeros(lin.gyro_gradient.shape[0])
     for p in range(lin.procedure.positions):
         at = lin.at_position(p)
-        grad = (lin.gyro_gradient if gyro else lin.accel_gradient) @ lin.demodulation[p]
+        grad = lin.dwell_gradient(p)[:, :3] if gyro else lin.dwell_gradient(p)[:, 3:]
         truth = at.rate if gyro else at.force
         r = np.mod(truth[:, ax] * dwell / pulse, 1.0)
         variance += np.sum(grad[:, ax] ** 2 * r * (1 - r), axis=1)

@@ -26,6 +26,8 @@ FORM_CHOICES = ("strict", "paper")
 AXES_CHOICES = ("worst", "rss")
 QUANTIZATION_CHOICES = ("worst", "paper", "sigma")
 CONFIGURATION_CHOICES = ("three-axis", "single-axis")
+TABLE_CHOICES = ("case", "levelled")
+VERTICAL_RATE_CHOICES = ("measured", "known")
 COMBINE_CHOICES = ("rss", "sum")
 VALUE_SIGMA_CHOICES = (1, 2, 3, "bound")
 REQUIREMENT_SIGMA_CHOICES = (1, 2, 3)
@@ -190,6 +192,15 @@ def _alignment() -> dict[str, Any]:
                        "description": "time per turn (not averaged), e.g. '10 s'"},
         "index_axis": {"enum": ["z"], "default": "z",
                        "description": "the axis turned about: the case z axis, near the vertical"},
+        "table": {"enum": list(TABLE_CHOICES), "default": "case",
+                  "description": "what the procedure turns about: case (the case z axis, tilted "
+                                 "with the unit) or levelled (the local vertical: a levelled "
+                                 "table with the unit standing tilted on it)"},
+        "vertical_rate": {"enum": list(VERTICAL_RATE_CHOICES),
+                          "description": "three-axis: measured (all three gyros levelled) or known "
+                                         "(the vertical Earth rate taken as Omega sin(latitude), "
+                                         "the x and y gyros only); default known with more than "
+                                         "one position, measured with one; one gyro: known"},
     }, required=["time"])
 
 

@@ -17,7 +17,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from statistics import NormalDist
-from typing import TYPE_CHECKING, Any, Literal
+from typing import TYPE_CHECKING, Any, Literal, cast
 
 import numpy as np
 
@@ -33,6 +33,7 @@ from gyroreq.model.operating_point import (
     SINGLE_AXIS_WARNING,
     ModelOptions,
     OperatingPoint,
+    Vertical,
     reduced_heading,
 )
 from gyroreq.model.procedure import NAMED_PROCEDURES, Procedure, named_procedure
@@ -552,10 +553,27 @@ def _operating_point(alignment: dict[str, Any], latitude: float, gravity: float,
                 f"{math.degrees(psi):.4g}° from East-West; the single-gyro error grows as 1/sin of "
                 "that distance from North-South and first order degrades (see the validity check)")
     procedure = _procedure(alignment, time, configuration, ctx)
+    table = alignment.get("table", "case")
+    if table == "levelled" and configuration == "single-axis" and procedure.indexed:
+        raise ctx.error("a levelled table is modelled for a three-axis unit: expected table: case "
+                        "with configuration: single-axis", "alignment.table")
     return OperatingPoint(latitude=latitude, alignment_time=time, max_tilt=tilt,
                           heading=heading,
                           configuration=alignment.get("configuration", "three-axis"),
-                          gravity=gravity, procedure=procedure)
+                          gravity=gravity, procedure=procedure, table=table,
+                          vertical=_vertical_rate(alignment, configuration, ctx))
+
+
+def _vertical_rate(alignment: dict[str, Any], configuration: str,
+                   ctx: ErrorContext) -> Vertical | None:
+    """``alignment.vertical_rate`` as given (None: the default of
+    :attr:`~gyroreq.model.operating_point.OperatingPoint.vertical_rate_source`); one gyro
+    cannot measure the vertical rate."""
+    raw = alignment.get("vertical_rate")
+    if configuration == "single-axis" and raw == "measured":
+        raise ctx.error("one gyro cannot measure the vertical rate: its estimator takes it as "
+                        "known (expected vertical_rate: known, or none)", "alignment.vertical_rate")
+    return None if raw is None else cast(Vertical, str(raw))
 
 
 def _procedure(alignment: dict[str, Any], total: float, configuration: str,
@@ -625,6 +643,9 @@ def _options(model: dict[str, Any], alignment: dict[str, Any], op: OperatingPoin
     if op.procedure.indexed and form == "paper":
         raise ctx.error("form: paper has the paper's one-position closed forms: expected form: "
                         "strict for a multi-position procedure", "model.form")
+    if form == "paper" and op.vertical_rate_source == "known" and op.configuration == "three-axis":
+        raise ctx.error("form: paper has the paper's closed forms, which level all three gyros: "
+                        "expected vertical_rate: measured (or form: strict)", "alignment.vertical_rate")
     if op.procedure.indexed and weight is not None:
         raise ctx.error("in_run_weight weights one dwell: a multi-position procedure needs the "
                         "in-run law over time (model.in_run: ramp, random_walk or step)",

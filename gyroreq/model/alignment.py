@@ -179,6 +179,85 @@ def azimuth_single_axis(rate_y: np.ndarray, force_y: np.ndarray, gravity: float,
     return np.where(east_half, np.arccos(cos_a), -np.arccos(cos_a))
 
 
+def leveling_matrix(force: np.ndarray, gravity: float, algorithm: str = "arcsin-arccos") -> np.ndarray:
+    """L̂ = R_y(θ̂)R_x(γ̂) from the mean specific force (:func:`level` or :func:`level_from_direction`)."""
+    pitch, roll = level_from_direction(force) if algorithm == "atan2" else level(force, gravity)
+    return rot_y(pitch) @ rot_x(roll)
+
+
+def level_rate_known_vertical(rate: np.ndarray, leveling: np.ndarray,
+                              vertical_rate: float) -> np.ndarray:
+    """The level-frame rate (h_x, h_y, −V) from the x and y gyros and the known vertical rate.
+
+    With M = L̂ᵀ (body = M·level) and the level-frame rate (h_x, h_y, −V):
+    ω_x = M₀₀h_x + M₀₁h_y − M₀₂V and ω_y = M₁₀h_x + M₁₁h_y − M₁₂V, a 2 × 2 linear system
+    in (h_x, h_y). The z gyro is not used: its errors never reach the heading. Exact for any
+    tilt below 90°. ``rate`` (..., ≥ 2) in the body frame; ``leveling`` (..., 3, 3).
+    Source: docs/model.md, "Multi-position alignment" (vertical rate known).
+    """
+    w = np.asarray(rate, dtype=float)
+    m = np.swapaxes(np.asarray(leveling, dtype=float), -1, -2)
+    b1 = w[..., 0] + m[..., 0, 2] * vertical_rate
+    b2 = w[..., 1] + m[..., 1, 2] * vertical_rate
+    a11, a12, a21, a22 = m[..., 0, 0], m[..., 0, 1], m[..., 1, 0], m[..., 1, 1]
+    det = a11 * a22 - a12 * a21
+    hx = (b1 * a22 - a12 * b2) / det
+    hy = (a11 * b2 - a21 * b1) / det
+    return np.stack([hx, hy, np.full(np.shape(hx), -vertical_rate)], -1)
+
+
+def dwell_level_rate(rates: np.ndarray, forces: np.ndarray, angles: np.ndarray | tuple[float, ...],
+                     gravity: float, vertical_rate: float, algorithm: str = "atan2",
+                     table: str = "case", vertical: str = "measured") -> np.ndarray:
+    """The demodulated level-frame Earth rate of a triad turned between dwells (..., 3).
+
+    ``rates``, ``forces``: the dwell means (..., P, 3) in the body frame; ``angles``: the
+    commanded turntable angles β_p (rad). Levelling by ``algorithm`` (``atan2``: direction of
+    f̂; ``arcsin-arccos``: against the known g).
+
+    * ``table: case`` (turns about the case z axis): the means are first rotated back to the
+      case frame, ω̂_c = Σ_p R_z(β_p)·m_p/P and likewise f̂_c, then levelled once.
+    * ``table: levelled`` (turns about the local vertical, the unit tilted on the table): the
+      specific force is the same at every dwell, f̂ = Σ_p f_p/P; each dwell's rate is
+      levelled with L̂(f̂) and rotated back about the vertical, ω̂_l = Σ_p R_z(β_p)·ω_l,p/P.
+
+    ``vertical: measured`` levels all three gyros (ω_l = L̂·ω̃); ``known`` solves the
+    horizontal components from the x and y gyros with the known vertical rate
+    (:func:`level_rate_known_vertical`). Source: docs/model.md, "Multi-position alignment".
+    """
+    rates = np.asarray(rates, dtype=float)
+    forces = np.asarray(forces, dtype=float)
+    turns = rot_z(np.asarray(angles, dtype=float))                       # (P, 3, 3)
+    turns = np.where(np.abs(turns) < 1e-15, 0.0, turns)  # a right angle's cos and sin exact
+    positions = turns.shape[0]
+
+    def leveled(rate: np.ndarray, leveling: np.ndarray) -> np.ndarray:
+        if vertical == "known":
+            return level_rate_known_vertical(rate, leveling, vertical_rate)
+        return np.einsum("...ij,...j->...i", leveling, rate)
+
+    if table == "case":
+        rate_c = np.einsum("pij,...pj->...i", turns, rates) / positions
+        force_c = np.einsum("pij,...pj->...i", turns, forces) / positions
+        return leveled(rate_c, leveling_matrix(force_c, gravity, algorithm))
+    leveling = leveling_matrix(forces.mean(axis=-2), gravity, algorithm)
+    per_dwell = leveled(rates, leveling[..., None, :, :])                # (..., P, 3)
+    return np.einsum("pij,...pj->...i", turns, per_dwell) / positions
+
+
+def azimuth_from_dwells(rates: np.ndarray, forces: np.ndarray, angles: np.ndarray | tuple[float, ...],
+                        gravity: float, horizontal_rate: float, vertical_rate: float,
+                        algorithm: str = "atan2", table: str = "case", vertical: str = "measured",
+                        branch: Branch | None = None) -> np.ndarray:
+    """Case heading of a turned triad from its dwell means (:func:`dwell_level_rate`), then
+    :func:`azimuth_atan2` or :func:`azimuth_from_level_rate` (``branch``) as one position."""
+    projected = dwell_level_rate(rates, forces, angles, gravity, vertical_rate, algorithm, table,
+                                 vertical)
+    if algorithm == "atan2":
+        return azimuth_atan2(projected)
+    return azimuth_from_level_rate(projected, horizontal_rate, branch)
+
+
 def azimuth_single_axis_indexed(rate_xy: np.ndarray, force_xy: np.ndarray, gravity: float,
                                 vertical_rate: float) -> np.ndarray:
     """Case heading from the case-frame horizontal components one indexed gyro gives.
@@ -200,17 +279,8 @@ def indexed_level_rate(rate_xy: np.ndarray, force_xy: np.ndarray, gravity: float
                        vertical_rate: float) -> tuple[np.ndarray, np.ndarray]:
     """(W cos A, W sin A) solved from the case-frame horizontal components (see
     :func:`azimuth_single_axis_indexed`)."""
-    f = np.asarray(force_xy, dtype=float)
-    w = np.asarray(rate_xy, dtype=float)
-    pitch = np.arcsin(np.clip(f[..., 0] / gravity, -1.0, 1.0))
-    roll = np.arcsin(np.clip(-f[..., 1] / (gravity * np.cos(pitch)), -1.0, 1.0))
-    m = np.swapaxes(rot_y(pitch) @ rot_x(roll), -1, -2)
-    a11, a12 = m[..., 0, 0], -m[..., 0, 1]
-    a21, a22 = m[..., 1, 0], -m[..., 1, 1]
-    b1 = w[..., 0] + m[..., 0, 2] * vertical_rate
-    b2 = w[..., 1] + m[..., 1, 2] * vertical_rate
-    det = a11 * a22 - a12 * a21
-    return (b1 * a22 - a12 * b2) / det, (a11 * b2 - a21 * b1) / det
+    level_rate = level_rate_known_vertical(rate_xy, leveling_matrix(force_xy, gravity), vertical_rate)
+    return level_rate[..., 0], -level_rate[..., 1]
 
 
 def sensing_axis_azimuth(heading: float | np.ndarray, pitch: float | np.ndarray,

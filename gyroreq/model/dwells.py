@@ -118,6 +118,17 @@ def _design(procedure: Procedure) -> np.ndarray:
     return np.stack([-np.sin(b), np.cos(b), np.ones_like(b)], -1)
 
 
+def turn_matrix(angle: float) -> np.ndarray:
+    """R_z(β) of a commanded turn, with cos β and sin β of a right angle exact (0, ±1).
+
+    Floating point gives sin π ≈ 1.2·10⁻¹⁶: a bias that a turn cancels would otherwise
+    leave a residue of that order, which reads as a tiny, uncancelled error.
+    """
+    c, s = math.cos(angle), math.sin(angle)
+    c, s = (0.0 if abs(c) < 1e-15 else c), (0.0 if abs(s) < 1e-15 else s)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
 def demodulation(procedure: Procedure, configuration: str) -> np.ndarray:
     """D (P × 3 × 3): the case-frame mean of a sensor triple is Σ_p D_p·m_p.
 
@@ -131,8 +142,7 @@ def demodulation(procedure: Procedure, configuration: str) -> np.ndarray:
     out = np.zeros((n, 3, 3))
     if configuration == "three-axis":
         for p, beta in enumerate(procedure.angles):
-            c, s = math.cos(beta), math.sin(beta)
-            out[p] = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]) / n
+            out[p] = turn_matrix(beta) / n
         return out
     mode = single_axis_mode(procedure)
     if mode == "plain":

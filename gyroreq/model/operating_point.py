@@ -17,6 +17,8 @@ Axes = Literal["worst", "rss"]
 Quantization = Literal["worst", "paper", "sigma"]
 Algorithm = Literal["atan2", "arcsin-arccos"]
 InRunLaw = Literal["ramp", "random_walk", "step"]
+Table = Literal["case", "levelled"]
+Vertical = Literal["measured", "known"]
 
 @dataclass(frozen=True)
 class Reading:
@@ -81,6 +83,25 @@ class OperatingPoint:
     procedure: Procedure = ONE_POSITION
     """The dwells (docs/model.md, "Multi-position alignment"); ``alignment_time`` is the
     total, turns included."""
+    table: Table = "case"
+    """The turn axis of a multi-position procedure: ``case`` (the case z axis, tilted with
+    the unit) or ``levelled`` (the local vertical; the unit stands tilted on a levelled table)."""
+    vertical: Vertical | None = None
+    """Three-axis: whether the estimator measures the level-frame vertical rate with all three
+    gyros (``measured``) or takes it as known, Ω sin φ, and uses the x and y gyros only
+    (``known``); None: the default of :attr:`vertical_rate_source`."""
+
+    @property
+    def vertical_rate_source(self) -> Vertical:
+        """The three-axis estimator's vertical rate: the given ``vertical``, else ``known`` when
+        the unit is turned (a turn does not modulate the z gyro's bias, and Ω sin φ is known)
+        and ``measured`` in one position (the standard analytic coarse alignment). One gyro
+        always takes it as known (docs/model.md, "Multi-position alignment")."""
+        if self.configuration == "single-axis":
+            return "known"
+        if self.vertical is not None:
+            return self.vertical
+        return "known" if self.procedure.indexed else "measured"
 
     @property
     def horizontal_earth_rate(self) -> float:

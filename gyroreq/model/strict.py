@@ -32,7 +32,7 @@ from functools import cached_property, lru_cache
 import numpy as np
 
 from gyroreq.model import alignment
-from gyroreq.model.dwells import demodulation, single_axis_mode, time_factors
+from gyroreq.model.dwells import demodulation, single_axis_mode, time_factors, turn_matrix
 from gyroreq.model.operating_point import (
     Algorithm,
     ModelOptions,
@@ -92,30 +92,78 @@ class Linearization:
     procedure: Procedure = ONE_POSITION
     demodulation: np.ndarray | None = None
     """(P, 3, 3): the case-frame mean outputs are Σ_p D_p·m_p (None: one position, D = 1)."""
+    leveling: np.ndarray | None = None
+    """(cases, 3, 3): the true L = R_y(θ)R_x(γ) of each case, on a levelled table only: there
+    the dwells' truths and the gyro demodulation depend on the case (:meth:`turned`)."""
+    known_vertical: bool = False
+    """Whether the estimator takes the vertical rate as known (x and y gyros only)."""
+    gyro_dwell_gradients: np.ndarray | None = None
+    """(P, cases, 3) on a levelled table: ∂A/∂(dwell p's gyro means), formed directly as
+    d_A·R_z(β_p)·L/P (measured) or d_A,xy·R₂(β_p)·N/P (known), so that what the turns cancel
+    cancels exactly (not to the rounding of L·Lᵀ)."""
     spatial: dict[str, np.ndarray] = field(default_factory=dict, compare=False, repr=False)
     """Memo of :func:`dwell_coefficients` per term (they do not depend on the time)."""
 
+    def turned(self, p: int) -> np.ndarray | None:
+        """(cases, 3, 3) on a levelled table: the turn by β_p about the vertical in body
+        axes, Lᵀ·R_z(β_p)·L (a body-frame vector of dwell 0 seen at dwell p: its transpose)."""
+        if self.leveling is None:
+            return None
+        rz = turn_matrix(self.procedure.angles[p])
+        return np.swapaxes(self.leveling, -1, -2) @ rz @ self.leveling
+
     def at_position(self, p: int) -> Linearization:
-        """The same cases with the body-frame truths of dwell p: R_z(β_p)ᵀ·(ω_c, f_c)."""
+        """The same cases with the body-frame truths of dwell p: R_z(β_p)ᵀ·(ω_c, f_c) about
+        the case axis; on a levelled table (Lᵀ·R_z(β_p)·L)ᵀ·ω_c, and f_c unchanged."""
         beta = self.procedure.angles[p]
         if beta == 0.0:
             return self
-        rz = alignment.rot_z(beta)
+        turn = self.turned(p)
+        if turn is not None:
+            return replace(self, rate=np.einsum("cji,cj->ci", turn, self.rate))
+        rz = turn_matrix(beta)
         return replace(self, rate=self.rate @ rz, force=self.force @ rz)
+
+    def gyro_demodulation(self, p: int) -> np.ndarray:
+        """D_p of the gyros: (3, 3) shared by every case, or (cases, 3, 3) on a levelled table
+        (Lᵀ·R_z(β_p)·L/P measured; with the vertical rate known the horizontal block
+        M·R₂(β_p)·M⁻¹/P, M the x-y block of Lᵀ; docs/model.md, "Multi-position alignment")."""
+        assert self.demodulation is not None
+        if self.leveling is None:
+            return self.demodulation[p]
+        n = self.procedure.positions
+        if not self.known_vertical:
+            turn = self.turned(p)
+            assert turn is not None
+            return turn / n
+        m = np.swapaxes(self.leveling, -1, -2)[:, :2, :2]
+        out = np.zeros((self.cases, 3, 3))
+        out[:, :2, :2] = m @ turn_matrix(self.procedure.angles[p])[:2, :2] @ np.linalg.inv(m)
+        out[:, 2, 2] = 1.0
+        return out / n
+
+    def accel_demodulation(self, p: int) -> np.ndarray:
+        """D_p of the accelerometers: the case's, or 1/P on a levelled table (every dwell
+        reads the same specific force; the estimator averages them)."""
+        assert self.demodulation is not None
+        if self.leveling is None:
+            return self.demodulation[p]
+        return np.eye(3) / self.procedure.positions
 
     def demodulate(self, p: int, body: np.ndarray) -> np.ndarray:
         """Body-frame perturbations of dwell p (..., 6) → their share of the case-frame means."""
         if self.demodulation is None:
             return body
-        d = self.demodulation[p]
-        return np.concatenate([body[..., :3] @ d.T, body[..., 3:] @ d.T], -1)
+        return np.concatenate([_apply(self.gyro_demodulation(p), body[..., :3]),
+                               _apply(self.accel_demodulation(p), body[..., 3:])], -1)
 
     def dwell_gradient(self, p: int) -> np.ndarray:
         """(cases, 6): the gradient with respect to dwell p's body-frame mean outputs, G·D_p."""
         if self.demodulation is None:
             return self.gradient
-        d = self.demodulation[p]
-        return np.concatenate([self.gyro_gradient @ d, self.accel_gradient @ d], axis=-1)
+        gyro = (_row_times(self.gyro_gradient, self.gyro_demodulation(p))
+                if self.gyro_dwell_gradients is None else self.gyro_dwell_gradients[p])
+        return np.concatenate([gyro, _row_times(self.accel_gradient, self.accel_demodulation(p))], -1)
 
     @cached_property
     def gradient(self) -> np.ndarray:
@@ -125,6 +173,16 @@ class Linearization:
     @property
     def cases(self) -> int:
         return int(self.gyro_gradient.shape[0])
+
+
+def _apply(d: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """D·v per case: ``d`` (3, 3) or (cases, 3, 3), ``v`` (cases, ..., 3)."""
+    return v @ d.T if d.ndim == 2 else np.einsum("cij,c...j->c...i", d, v)
+
+
+def _row_times(g: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """g·D per case: ``g`` (cases, 3), ``d`` (3, 3) or (cases, 3, 3)."""
+    return g @ d if d.ndim == 2 else np.einsum("ci,cij->cj", g, d)
 
 
 def cases(op: OperatingPoint, algorithm: Algorithm = "arcsin-arccos",
@@ -238,9 +296,19 @@ def _linearize_arrays(op: OperatingPoint, arrays: CaseArrays, algorithm: Algorit
     heading, p, r = arrays.heading, arrays.pitch, arrays.roll
     rate, force = alignment.true_measurements(op.latitude, heading, p, r, op.gravity, op.earth_rate)
     lin = _linearize_case_frame(op, heading, p, r, rate, force, arrays.use_asin, algorithm)
+    return _with_procedure(lin, op, p, r)
+
+
+def _with_procedure(lin: Linearization, op: OperatingPoint, pitch: np.ndarray,
+                    roll: np.ndarray) -> Linearization:
+    """``lin`` with the procedure's demodulation (and, on a levelled table, each case's L)."""
+    known = op.vertical_rate_source == "known" and op.configuration == "three-axis"
     if not op.procedure.indexed:
-        return lin
-    return replace(lin, procedure=op.procedure,
+        return replace(lin, known_vertical=known)
+    leveling = None
+    if op.table == "levelled" and op.configuration == "three-axis":
+        leveling = alignment.rot_y(pitch) @ alignment.rot_x(roll)
+    return replace(lin, procedure=op.procedure, known_vertical=known, leveling=leveling,
                    demodulation=demodulation(op.procedure, op.configuration))
 
 
@@ -260,10 +328,7 @@ def _linearize_stack(ops: Sequence[OperatingPoint], arrays: Sequence[CaseArrays]
                                 np.concatenate([t[0] for t in truths]),
                                 np.concatenate([t[1] for t in truths]), stacked.use_asin,
                                 algorithm, earth)
-    if not op.procedure.indexed:
-        return lin
-    return replace(lin, procedure=op.procedure,
-                   demodulation=demodulation(op.procedure, op.configuration))
+    return _with_procedure(lin, op, stacked.pitch, stacked.roll)
 
 
 def _linearize_case_frame(op: OperatingPoint, heading: np.ndarray, p: np.ndarray, r: np.ndarray,
@@ -298,13 +363,66 @@ def _linearize_case_frame(op: OperatingPoint, heading: np.ndarray, p: np.ndarray
             d_azimuth = np.where(use_asin[:, None],
                                  np.stack([zero, -1.0 / (w_h * np.cos(heading)), zero], -1),
                                  np.stack([-1.0 / (w_h * np.sin(heading)), zero, zero], -1))
-    d_level_d_pitch = np.einsum("cij,cj->ci", d_leveling_d_pitch, rate)
-    d_level_d_roll = np.einsum("cij,cj->ci", d_leveling_d_roll, rate)
-    gyro_gradient = np.einsum("ci,cij->cj", d_azimuth, leveling)
-    accel_gradient = (np.sum(d_azimuth * d_level_d_pitch, -1)[:, None] * d_pitch
-                      + np.sum(d_azimuth * d_level_d_roll, -1)[:, None] * d_roll)
+    gyro_gradient, tilt_gradients, dwell_gradients = _three_axis_gradients(
+        op, d_azimuth, leveling, (d_leveling_d_pitch, d_leveling_d_roll), rate)
+    accel_gradient = tilt_gradients[0][:, None] * d_pitch + tilt_gradients[1][:, None] * d_roll
     return Linearization(gyro_gradient, accel_gradient, rate, force, (X, Y, Z),
-                         GYRO_SKEWS_THREE_AXIS, ACCEL_SKEWS_THREE_AXIS, algorithm)
+                         GYRO_SKEWS_THREE_AXIS, ACCEL_SKEWS_THREE_AXIS, algorithm,
+                         gyro_dwell_gradients=dwell_gradients)
+
+
+def _three_axis_gradients(op: OperatingPoint, d_azimuth: np.ndarray, leveling: np.ndarray,
+                          d_leveling: tuple[np.ndarray, np.ndarray], rate: np.ndarray,
+                          ) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray], np.ndarray | None]:
+    """The gyro gradient G^ω (cases, 3) and ∂A/∂θ̂, ∂A/∂γ̂ (cases,) of the three-axis estimator
+    in its four forms (docs/model.md, "Multi-position alignment"):
+
+    * measured vertical rate: ω_l = L̂·ω̃, G^ω = d_A·L, ∂A/∂θ̂ = d_A·(∂L/∂θ)·ω_c;
+    * known vertical rate: (h_x, h_y) = N·(ω̃_xy + M_xz·V) with M = Lᵀ, N = (M_xy)⁻¹, so
+      G^ω = (d_A,xy·N, 0) and ∂A/∂θ̂ = −d_A,xy·N·((∂L/∂θ)ᵀ·ω_l)_xy, ω_l = L·ω_c;
+    * on a levelled table each dwell's truth is ω_b,p = Lᵀ·R_z(β_p)ᵀ·ω_l and each dwell is
+      levelled with the common L̂ and rotated back by R_z(β_p): the tilt derivatives are the
+      mean over the dwells of d_A·R_z(β_p)·(∂L/∂θ)·ω_b,p (measured) or
+      −d_A,xy·R₂(β_p)·N·((∂L/∂θ)ᵀ·R_z(β_p)ᵀ·ω_l)_xy (known); the gyro gradient is the first
+      dwell's, and each dwell's own, d_A·R_z(β_p)·L/P or d_A,xy·R₂(β_p)·N/P, is the third
+      result ((P, cases, 3); None off a levelled table).
+    """
+    level_rate = np.einsum("cij,cj->ci", leveling, rate)
+    levelled = op.table == "levelled" and op.procedure.indexed
+    angles = op.procedure.angles if levelled else (0.0,)
+    known = op.vertical_rate_source == "known"
+    if known:
+        n_inv = np.linalg.inv(np.swapaxes(leveling, -1, -2)[:, :2, :2])
+        gyro_gradient = np.zeros_like(d_azimuth)
+        gyro_gradient[:, :2] = np.einsum("ci,cij->cj", d_azimuth[:, :2], n_inv)
+    else:
+        gyro_gradient = np.einsum("ci,cij->cj", d_azimuth, leveling)
+    tilt = []
+    for d_l in d_leveling:
+        total = np.zeros(len(rate))
+        for beta in angles:
+            rz = turn_matrix(beta)
+            dwell_level = level_rate @ rz                                   # R_z(β)ᵀ·ω_l
+            if known:
+                change = np.einsum("cji,cj->ci", d_l, dwell_level)[:, :2]  # ((∂L)ᵀ·ω_l,p)_xy
+                turned = d_azimuth[:, :2] @ rz[:2, :2]
+                total -= np.einsum("ci,cij,cj->c", turned, n_inv, change)
+            else:
+                body = np.einsum("cji,cj->ci", leveling, dwell_level)        # Lᵀ·R_z(β)ᵀ·ω_l
+                total += np.sum((d_azimuth @ rz) * np.einsum("cij,cj->ci", d_l, body), -1)
+        tilt.append(total / len(angles))
+    if not levelled:
+        return gyro_gradient, (tilt[0], tilt[1]), None
+    dwells = []
+    for beta in angles:
+        rz = turn_matrix(beta)
+        if known:
+            row = np.zeros_like(d_azimuth)
+            row[:, :2] = np.einsum("ci,cij->cj", d_azimuth[:, :2] @ rz[:2, :2], n_inv)
+        else:
+            row = np.einsum("ci,cij->cj", d_azimuth @ rz, leveling)
+        dwells.append(row / len(angles))
+    return gyro_gradient, (tilt[0], tilt[1]), np.stack(dwells)
 
 
 def _linearize_single_axis(op: OperatingPoint, heading: np.ndarray, pitch: np.ndarray,
@@ -567,22 +685,40 @@ def perturbation(lin: Linearization, op: OperatingPoint, options: ModelOptions,
     or, for pulse counts under a worst-sign rule, z_r = sign c_kr (Σ_r |c_kr|). One
     position: P_k = L·P_k(1), the familiar factors.
     """
+    return _realised(lin, op, options, term_id)[0]
+
+
+def dwell_perturbation(lin: Linearization, op: OperatingPoint, options: ModelOptions,
+                       term_id: str) -> np.ndarray:
+    """The body-frame change of each dwell's mean outputs that realises :func:`perturbation`:
+    (cases, components, P, 6), Σ_r z_r·L_pr·P_k(p) with the same z_r; demodulated and summed
+    over the dwells it is :func:`perturbation` (before exact cancellations are rounded to 0).
+    The validity check runs the exact estimator on the dwells with it."""
+    return _realised(lin, op, options, term_id)[1]
+
+
+def _realised(lin: Linearization, op: OperatingPoint, options: ModelOptions,
+              term_id: str) -> tuple[np.ndarray, np.ndarray]:
+    """(:func:`perturbation`, :func:`dwell_perturbation`) of one term."""
     term = TERM_BY_ID[term_id]
     function = TERM_FUNCTIONS[term_id]
     factors = time_factors(op.procedure, op.alignment_time, term.time, options.in_run,
                            options.in_run_weight)                                   # (P, r)
     total: np.ndarray | None = None
     scale: np.ndarray | None = None
+    dwells = []
     for p in range(op.procedure.positions):
-        body = lin.demodulate(p, function(lin.at_position(p), op, options))          # (c, k, 6)
-        share = body[:, :, None, :] * factors[p][None, None, :, None]                 # (c, k, r, 6)
+        raw = function(lin.at_position(p), op, options)                              # (c, k, 6)
+        dwells.append(raw[:, :, None, :] * factors[p][None, None, :, None])           # (c, k, r, 6)
+        share = lin.demodulate(p, raw)[:, :, None, :] * factors[p][None, None, :, None]
         total = share if total is None else total + share
         scale = np.abs(share) if scale is None else scale + np.abs(share)
     assert total is not None and scale is not None
     if op.procedure.indexed:  # what cancels, cancels exactly (not to 1e-16 of rounding)
         total = np.where(np.abs(total) <= CANCELLED * scale, 0.0, total)
+    by_dwell = np.stack(dwells, axis=2)                                               # (c, k, P, r, 6)
     if total.shape[2] == 1:
-        return total[:, :, 0, :]
+        return total[:, :, 0, :], by_dwell[:, :, :, 0, :]
     c = np.einsum("ckrm,cm->ckr", total, lin.gradient)
     if term.time == "pulse" and _rule(term.nature, options)[0] == "sum":
         z = np.sign(c)
@@ -590,7 +726,7 @@ def perturbation(lin: Linearization, op: OperatingPoint, options: ModelOptions,
         norm = np.sqrt(np.sum(c**2, -1, keepdims=True))
         with np.errstate(invalid="ignore", divide="ignore"):
             z = np.where(norm > 0, c / norm, 0.0)
-    return np.einsum("ckr,ckrm->ckm", z, total)
+    return np.einsum("ckr,ckrm->ckm", z, total), np.einsum("ckr,ckprm->ckpm", z, by_dwell)
 
 
 def dwell_coefficients(lin: Linearization, op: OperatingPoint, options: ModelOptions,
@@ -1057,8 +1193,13 @@ def _refined(op: OperatingPoint, algorithm: Algorithm, first: tuple[float, ...],
     lin = parts[0].lin
     arrays = [np.concatenate([getattr(part.lin, name) for part in parts])
               for name in ("gyro_gradient", "accel_gradient", "rate", "force")]
+    leveling = gradients = None
+    if lin.leveling is not None:
+        leveling = np.concatenate([part.lin.leveling for part in parts])
+        gradients = np.concatenate([part.lin.gyro_dwell_gradients for part in parts], axis=1)
     return case_list, replace(lin, gyro_gradient=arrays[0], accel_gradient=arrays[1],
-                              rate=arrays[2], force=arrays[3], spatial={})
+                              rate=arrays[2], force=arrays[3], leveling=leveling,
+                              gyro_dwell_gradients=gradients, spatial={})
 
 
 @lru_cache(maxsize=512)

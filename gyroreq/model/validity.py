@@ -38,6 +38,10 @@ Status = Literal["valid", "first_order_invalid", "impossible"]
 RELATIVE_LIMIT = 0.10
 """|exact/first-order − 1| above which first order is declared invalid."""
 
+EXACT_ZERO = 1e-12
+"""An exact error (rad) at or below this agrees with a first order that cancels to 0: the
+exact estimator adds and subtracts the dwells' outputs, which leaves rounding of ~1e-16·W/W."""
+
 TOTAL_LIMIT = math.radians(5.0)
 """A total beyond 5° is outside the small-angle domain whatever the ratio says."""
 
@@ -59,7 +63,7 @@ class TermCheck:
     def agrees(self) -> bool:
         """Exact and first order within :data:`RELATIVE_LIMIT` (both zero also agree)."""
         if self.first_order == 0:
-            return self.exact is not None and self.exact == 0
+            return self.exact is not None and abs(self.exact) <= EXACT_ZERO
         ratio = self.ratio
         return ratio is not None and abs(ratio - 1.0) <= RELATIVE_LIMIT
 
@@ -107,7 +111,15 @@ def check(op: OperatingPoint, options: ModelOptions, values_si: np.ndarray) -> V
     rate0, force0 = lin.rate, lin.force
     truth = _true_azimuth(op, case_list)
     n_cases = len(case_list)
-    total_shift = np.zeros((n_cases, 6))
+    dwelled = _dwelled(op)
+    if dwelled:   # the exact estimator runs on the dwells: their truths (cases, P, 6)
+        positions = range(op.procedure.positions)
+        truths = np.stack([np.concatenate([lin.at_position(p).rate, lin.at_position(p).force], -1)
+                           for p in positions], axis=1)
+        total_shift = np.zeros((n_cases, op.procedure.positions, 6))
+    else:
+        truths = np.concatenate([rate0, force0], -1)
+        total_shift = np.zeros((n_cases, 6))
     total_linear = np.zeros(n_cases)
     checks: dict[str, TermCheck] = {}
     for i, tid in enumerate(TERM_IDS):
@@ -115,18 +127,27 @@ def check(op: OperatingPoint, options: ModelOptions, values_si: np.ndarray) -> V
         if x == 0.0:
             continue
         nature = TERM_BY_ID[tid].nature
-        perturbation = strict.perturbation(lin, op, lin_options, tid)        # (cases, comps, 6)
-        c = np.einsum("ckm,cm->ck", perturbation, lin.gradient)
-        weights = strict.component_weights(c, nature, lin_options)          # (cases, comps)
-        shift = x * np.einsum("ck,ckm->cm", weights, perturbation)           # (cases, 6)
+        if dwelled:   # c from the dwells: what the turns cancel is then exactly 0
+            by_dwell = strict.dwell_perturbation(lin, op, lin_options, tid)  # (cases, comps, P, 6)
+            shares = np.stack([np.einsum("ckm,cm->ck", by_dwell[:, :, p], lin.dwell_gradient(p))
+                               for p in positions], axis=-1)
+            c = shares.sum(axis=-1)
+            c = np.where(np.abs(c) <= strict.CANCELLED * np.abs(shares).sum(axis=-1), 0.0, c)
+            weights = strict.component_weights(c, nature, lin_options)      # (cases, comps)
+            shift = x * np.einsum("ck,ckpm->cpm", weights, by_dwell)
+        else:
+            perturbation = strict.perturbation(lin, op, lin_options, tid)    # (cases, comps, 6)
+            c = np.einsum("ckm,cm->ck", perturbation, lin.gradient)
+            weights = strict.component_weights(c, nature, lin_options)      # (cases, comps)
+            shift = x * np.einsum("ck,ckm->cm", weights, perturbation)       # (cases, 6)
         linear = x * strict.combined(c, nature, lin_options)                 # (cases,)
         total_shift += shift
         total_linear += linear
         k = int(np.argmax(linear))
-        checks[tid] = _evaluate(op, algorithm, case_list[k], rate0[k], force0[k], shift[k],
+        checks[tid] = _evaluate(op, algorithm, case_list[k], truths[k], shift[k],
                                 float(linear[k]), float(truth[k]), tid)
     k = int(np.argmax(total_linear)) if n_cases else 0
-    total = _evaluate(op, algorithm, case_list[k], rate0[k], force0[k], total_shift[k],
+    total = _evaluate(op, algorithm, case_list[k], truths[k], total_shift[k],
                       float(total_linear[k]), float(truth[k]), "total")
     w_h = op.horizontal_earth_rate
     if any(t.horizontal_rate_error >= w_h for t in [*checks.values(), total]):
@@ -139,16 +160,51 @@ def check(op: OperatingPoint, options: ModelOptions, values_si: np.ndarray) -> V
     return Validity(status, w_h, checks, total, algorithm)
 
 
-def _evaluate(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.ndarray,
-              force: np.ndarray, shift: np.ndarray, first_order: float, truth: float,
-              term_id: str) -> TermCheck:
-    """Run the estimator on the true outputs plus ``shift`` (δω̃, δf̃) at one case."""
+def _dwelled(op: OperatingPoint) -> bool:
+    """A turned triad: the exact estimator is run on the dwell means
+    (:func:`gyroreq.model.alignment.azimuth_from_dwells`)."""
+    return op.procedure.indexed and op.configuration == "three-axis"
+
+
+def _evaluate(op: OperatingPoint, algorithm: str, case: strict.Case, outputs: np.ndarray,
+              shift: np.ndarray, first_order: float, truth: float, term_id: str) -> TermCheck:
+    """Run the estimator on the true outputs plus ``shift`` (δω̃, δf̃) at one case: (6,), or
+    (P, 6) per dwell for a turned triad."""
+    if _dwelled(op):
+        return _evaluate_dwells(op, algorithm, case, outputs, shift, first_order, truth, term_id)
+    rate, force = outputs[:3], outputs[3:]
     rate_e, force_e = rate + shift[:3], force + shift[3:]
     error = horizontal_rate_error(op, algorithm, case, rate, force, rate_e, force_e)
     if error >= op.horizontal_earth_rate:
         return TermCheck(term_id, first_order, None, error)
     estimate = _estimate(op, algorithm, case, rate_e, force_e, truth)
     return TermCheck(term_id, first_order, float(alignment.wrap_angle(np.asarray(estimate - truth))), error)
+
+
+def _evaluate_dwells(op: OperatingPoint, algorithm: str, case: strict.Case, outputs: np.ndarray,
+                     shift: np.ndarray, first_order: float, truth: float, term_id: str) -> TermCheck:
+    """:func:`_evaluate` of a turned triad: the procedure's estimator on the dwell means."""
+    def level(values: np.ndarray) -> np.ndarray:
+        return alignment.dwell_level_rate(values[:, :3], values[:, 3:], op.procedure.angles,
+                                          op.gravity, op.vertical_earth_rate, algorithm, op.table,
+                                          op.vertical_rate_source)
+
+    true_level, est_level = level(outputs), level(outputs + shift)
+    w_h = op.horizontal_earth_rate
+    error = float(np.hypot(*(est_level[:2] - true_level[:2])))
+    branch = case.branch if algorithm == "arcsin-arccos" else None
+    if algorithm == "arcsin-arccos":
+        chosen = branch or ("asin" if bool(alignment.natural_branch(est_level)) else "acos")
+        if abs(float(-est_level[1] if chosen == "asin" else est_level[0])) > w_h:
+            error = math.inf
+    if error >= w_h:
+        return TermCheck(term_id, first_order, None, error)
+    if algorithm == "atan2":
+        estimate = alignment.azimuth_atan2(est_level)
+    else:
+        estimate = alignment.azimuth_from_level_rate(est_level, w_h, branch)
+    return TermCheck(term_id, first_order, float(alignment.wrap_angle(np.asarray(estimate - truth))),
+                     error)
 
 
 def horizontal_rate_error(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.ndarray,
