@@ -97,12 +97,15 @@ def build_report(spec: Spec, *, with_curves: bool = False, with_allocation: bool
     if solve_for is not None:
         from gyroreq.report.allocation_document import readiness_document
         from gyroreq.solve.inverse import solve_readiness
+        from gyroreq.solve.procedures import floor_lifts, floor_mechanism
 
         if solve_for not in SOLVE_FOR:
             raise ValueError(f"cannot solve for {solve_for!r}; expected one of {SOLVE_FOR}")
         if solve_for == "alignment.time":
             readiness = solve_readiness(spec)
-            document["readiness"] = readiness_document(readiness)
+            lifts = [] if readiness.feasible else floor_lifts(spec)
+            document["readiness"] = readiness_document(readiness, lifts,
+                                                       floor_mechanism(spec, readiness))
     if failure is None and (solve_for == "alignment.positions"
                             or (spec.op.procedure.indexed and spec.requirement)):
         try:

@@ -18,6 +18,7 @@ Infinite values are null.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 from gyroreq.numbers import ARCMIN
@@ -26,7 +27,7 @@ from gyroreq.report.unit_text import display
 
 if TYPE_CHECKING:
     from gyroreq.solve.inverse import InverseResult, Readiness
-    from gyroreq.solve.procedures import ProcedureOption
+    from gyroreq.solve.procedures import FloorLift, ProcedureOption
 
 
 def _finite(value: float | None, scale: float = 1.0) -> float | None:
@@ -75,8 +76,11 @@ def allocation_document(document: dict[str, Any], inverse: InverseResult) -> dic
     return doc
 
 
-def readiness_document(readiness: Readiness) -> dict[str, Any]:
-    """The ``readiness`` object: the shortest alignment time meeting the requirement."""
+def readiness_document(readiness: Readiness, lifts: Sequence[FloorLift] = (),
+                       mechanism: str | None = None) -> dict[str, Any]:
+    """The ``readiness`` object: the shortest alignment time meeting the requirement; when
+    none does, what makes the floor (``floor``: terms and ΔA, ``mechanism``) and the single
+    changes that would lift it (``lifts``)."""
     return {
         "alignment_time_s": readiness.alignment_time,
         "feasible": readiness.feasible,
@@ -85,7 +89,23 @@ def readiness_document(readiness: Readiness) -> dict[str, Any]:
         "combine": readiness.combine,
         "curve": [{"alignment_time_s": t, "total_arcmin": total / ARCMIN}
                   for t, total in readiness.curve],
+        "floor": floor_document(readiness),
+        "mechanism": mechanism,
+        "lifts": lifts_document(lifts),
     }
+
+
+def lifts_document(lifts: Sequence[FloorLift]) -> list[dict[str, Any]]:
+    """[{``field``, ``value``, ``readiness_s``}]: changes that would lift a readiness floor."""
+    return [{"field": lift.field, "value": lift.value, "readiness_s": lift.readiness.alignment_time}
+            for lift in lifts]
+
+
+def floor_document(readiness: Readiness | None) -> list[dict[str, Any]]:
+    """The terms that make a readiness floor: [{``id``, ``arcmin``}] (empty when feasible)."""
+    if readiness is None:
+        return []
+    return [{"id": tid, "arcmin": value / ARCMIN} for tid, value in readiness.floor]
 
 
 def procedures_document(options: list[ProcedureOption], total_time: float, spec_name: str,
@@ -101,10 +121,13 @@ def procedures_document(options: list[ProcedureOption], total_time: float, spec_
     for o in options:
         r = o.readiness
         rows.append({
-            "procedure": procedure_document(o.procedure, total_time),
+            "procedure": procedure_document(o.procedure, total_time, o.table, o.vertical_rate),
             "readiness_s": r.alignment_time if r is not None else None,
             "feasible": r.feasible if r is not None else None,
             "limit_arcmin": r.limit / ARCMIN if r is not None else None,
+            "floor": floor_document(r),
+            "mechanism": o.mechanism,
+            "lifts": lifts_document(o.lifts),
             "unavailable": o.unavailable,
         })
     ids: list[str] = []

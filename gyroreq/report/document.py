@@ -70,16 +70,24 @@ def operating_point_document(result: HasOperatingPoint) -> dict[str, Any]:
         "gravity_mps2": op.gravity,
         "gravity_source": result.gravity_source,
         "earth_rate_radps": op.earth_rate,
-        "procedure": procedure_document(op.procedure, op.alignment_time),
+        "procedure": procedure_document(op.procedure, op.alignment_time, op.table,
+                                        vertical_rate(op)),
     }
 
 
-def procedure_document(procedure: Procedure, total_time: float) -> dict[str, Any]:
-    """``procedure`` {name, positions, angles_deg, turns, index_time_s, dwell_s} at total time T."""
+def procedure_document(procedure: Procedure, total_time: float, table: str = "case",
+                       vertical: str | None = None) -> dict[str, Any]:
+    """``procedure`` {name, positions, angles_deg, turns, index_time_s, dwell_s, table,
+    vertical_rate} at total time T (``vertical_rate``: the triad estimator's, None for one gyro)."""
     return {"name": procedure.name, "positions": procedure.positions,
             "angles_deg": [math.degrees(a) % 360.0 for a in procedure.angles],
             "turns": procedure.turns, "index_time_s": procedure.index_time,
-            "dwell_s": procedure.dwell(total_time)}
+            "dwell_s": procedure.dwell(total_time), "table": table, "vertical_rate": vertical}
+
+
+def vertical_rate(op: OperatingPoint) -> str | None:
+    """The triad estimator's vertical rate (``measured`` | ``known``); None for one gyro."""
+    return op.vertical_rate_source if op.configuration == "three-axis" else None
 
 
 HALF_TURN_ARCMIN = 180 * 60

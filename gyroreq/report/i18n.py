@@ -88,6 +88,13 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "readiness_col": "Readiness time, s",
         "least_col": "Least ΔA, ′",
         "never": "never",
+        "floor_z_gyro_tilt": "floor {limit}′: the z-gyro bias through the {tilt}° tilt (case-axis table, measured vertical rate)",
+        "floor_terms": "floor {limit}′ from {terms}, which the procedure does not average out",
+        "floor_lift": "{setting} lifts it (ready from T = {time} s)",
+        "table_case": "turned about the case z axis",
+        "table_levelled": "turned about the local vertical (levelled table)",
+        "vertical_known": "vertical Earth rate taken as known (x and y gyros)",
+        "vertical_measured": "vertical rate measured (all three gyros)",
         "not_applicable": "not applicable",
         "cancels": "∞ (cancels)",
         "procedure_tolerances": "Balanced tolerances per procedure",
@@ -259,6 +266,13 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "readiness_col": "Время готовности, с",
         "least_col": "Наименьшая ΔA, ′",
         "never": "никогда",
+        "floor_z_gyro_tilt": "предел {limit}′: смещение нуля гироскопа z через наклон {tilt}° (поворот вокруг оси z корпуса, вертикальная угловая скорость измеряется)",
+        "floor_terms": "предел {limit}′: неусредняемые погрешности — {terms}",
+        "floor_lift": "{setting} снимает предел (готовность с T = {time} с)",
+        "table_case": "поворот вокруг оси z корпуса",
+        "table_levelled": "поворот вокруг местной вертикали (горизонтированный стол)",
+        "vertical_known": "вертикальная составляющая угловой скорости Земли известна (гироскопы x и y)",
+        "vertical_measured": "вертикальная угловая скорость измеряется (три гироскопа)",
         "not_applicable": "неприменима",
         "cancels": "∞ (компенсируется)",
         "procedure_tolerances": "Сбалансированные допуски по процедурам",
@@ -430,6 +444,13 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "readiness_col": "Час готовності, с",
         "least_col": "Найменша ΔA, ′",
         "never": "ніколи",
+        "floor_z_gyro_tilt": "межа {limit}′: зміщення нуля гіроскопа z через нахил {tilt}° (поворот навколо осі z корпусу, вертикальна кутова швидкість вимірюється)",
+        "floor_terms": "межа {limit}′: неусереднювані похибки — {terms}",
+        "floor_lift": "{setting} знімає межу (готовність з T = {time} с)",
+        "table_case": "поворот навколо осі z корпусу",
+        "table_levelled": "поворот навколо місцевої вертикалі (горизонтований стіл)",
+        "vertical_known": "вертикальна складова кутової швидкості Землі відома (гіроскопи x і y)",
+        "vertical_measured": "вертикальна кутова швидкість вимірюється (три гіроскопи)",
         "not_applicable": "незастосовна",
         "cancels": "∞ (компенсується)",
         "procedure_tolerances": "Збалансовані допуски за процедурами",
@@ -1695,13 +1716,36 @@ class Translator:
     # ------------------------------------------------------------------ the rest
 
     def procedure(self, proc: dict[str, Any]) -> str:
-        """The procedure of an operating-point document (``procedure``) in words."""
+        """The procedure of an operating-point document (``procedure``) in words: for a turned
+        unit also its table, and for a triad its vertical rate (where it is not the default of
+        one position, measured)."""
+        vertical = proc.get("vertical_rate")
         if proc["turns"] == 0:
-            return self("procedure_one")
+            one = self("procedure_one")
+            return f"{one}, {self('vertical_known')}" if vertical == "known" else one
         angles = ", ".join(f"{self.given(a)}°" for a in proc["angles_deg"])
-        return self("procedure_many", n=proc["positions"], angles=angles, turns=proc["turns"],
+        text = self("procedure_many", n=proc["positions"], angles=angles, turns=proc["turns"],
                     index=self.given(proc["index_time_s"]),
                     dwell=localize(f"{proc['dwell_s']:.4g}", self.lang))
+        parts = [text, self(f"table_{proc.get('table', 'case')}")]
+        if vertical is not None:
+            parts.append(self(f"vertical_{vertical}"))
+        return ", ".join(parts)
+
+    def floor(self, info: Mapping[str, Any], tilt_deg: float, *, sentence: bool = False) -> str:
+        """Why no alignment time meets the requirement, and what would lift it: a procedures
+        row or the ``readiness`` section (``limit_arcmin``, ``floor``, ``mechanism``,
+        ``lifts``). ``sentence``: capitalised, with a full stop."""
+        limit = localize(f"{info['limit_arcmin']:.3g}", self.lang)
+        if info.get("mechanism") == "z_gyro_tilt":
+            text = self("floor_z_gyro_tilt", limit=limit, tilt=self.given(tilt_deg))
+        else:
+            terms = ", ".join(self.term_name(f["id"]) for f in info.get("floor", []))
+            text = self("floor_terms", limit=limit, terms=terms or "—")
+        for lift in info.get("lifts", []):
+            text += "; " + self("floor_lift", setting=f"`{lift['field']}: {lift['value']}`",
+                                time=localize(f"{lift['readiness_s']:.4g}", self.lang))
+        return f"{text[:1].upper()}{text[1:]}." if sentence else text
 
     def term_name(self, term_id: str) -> str:
         """The localised name of a term id such as ``gyro.bias_repeatability`` (an unknown id as is)."""

@@ -220,7 +220,24 @@ def _definitions() -> dict[str, Schema]:
             "turns": _integer("number of turns between positions", minimum=0),
             "index_time_s": _number("time per turn (s)"),
             "dwell_s": _number("time averaged per position (s)"),
+            "table": _enum(["case", "levelled"], "the turn axis: the case z axis, or the local "
+                           "vertical (alignment.table)"),
+            "vertical_rate": _enum(["measured", "known", None], "the triad estimator's vertical "
+                                   "rate (alignment.vertical_rate); null for one gyro"),
         }, description="the alignment procedure"),
+        "floor": _array(_object({"id": _ref("term_id"),
+                                 "arcmin": _arcmin("the term's ΔA at the least total")}),
+                        "when no alignment time meets the requirement: the terms that make "
+                        "99 % of the least total, largest first (empty otherwise)"),
+        "floor_mechanism": _enum(["z_gyro_tilt", None], "what makes the floor: z_gyro_tilt, "
+                                 "the z gyro's bias through the tilt (a triad turned about its "
+                                 "case axis, vertical rate measured); null: its terms"),
+        "floor_lifts": _array(_object({
+            "field": _string("the spec field to change"),
+            "value": _string("its new value (as --set takes it)"),
+            "readiness_s": _number("the readiness time after the change (s)"),
+        }), "single changes of the table or vertical rate that would lift the floor, quickest "
+            "first"),
         "operating_point": _object({
             "latitude_deg": _number("latitude φ (deg)"),
             "alignment_time_s": _number("alignment time T, turns included (s)"),
@@ -434,6 +451,9 @@ def _report_schema() -> Schema:
             "curve": _array(_object({"alignment_time_s": _number("T (s)"),
                                      "total_arcmin": _arcmin("the total at T")}),
                             "the total around the answer"),
+            "floor": _ref("floor"),
+            "mechanism": _ref("floor_mechanism"),
+            "lifts": _ref("floor_lifts"),
         }, description="--solve-for alignment.time: the readiness time"),
         "allocation_failure": _object({
             "reason": _string("why the solver gave no allocation on any retry"),
@@ -452,6 +472,9 @@ def _report_schema() -> Schema:
                 "feasible": _boolean("whether it can meet the requirement (null: no sensor "
                                      "values)", null=True),
                 "limit_arcmin": _arcmin("its least total", null="no sensor values"),
+                "floor": _ref("floor"),
+                "mechanism": _ref("floor_mechanism"),
+                "lifts": _ref("floor_lifts"),
                 "unavailable": _string("why the procedure cannot be used (null: it can)",
                                        null=True),
             })),

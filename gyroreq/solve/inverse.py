@@ -205,6 +205,10 @@ class Readiness:
     combine: str
     spec_time: float
     curve: list[tuple[float, float]]
+    floor: tuple[tuple[str, float], ...] = ()
+    """When no T meets the target: the terms that make the least ΔA, (id, ΔA in rad) at the T
+    of the least total, largest first, those that together make 99 % of it (of its square
+    for an RSS, of the sum otherwise)."""
 
 
 T_MIN = 1e-3
@@ -274,10 +278,36 @@ def solve_readiness(spec: Spec, rtol: float = 1e-10) -> Readiness:
     target = req.azimuth
     base = spec.op.alignment_time
     turning = spec.op.procedure.turns * spec.op.procedure.index_time  # no dwell before it
-    t_star, limit, _ = shortest_time(total, target, turning + T_MIN, T_MAX, rtol)
+    t_star, limit, t_least = shortest_time(total, target, turning + T_MIN, T_MAX, rtol)
+    floor: tuple[tuple[str, float], ...] = ()
     if t_star is None:
         grid = [base * f for f in (0.25, 1.0, 4.0, 16.0, 64.0)]
+        parts = contributions(sensitivities(spec.op.with_(alignment_time=t_least), spec.options),
+                              values)
+        floor = floor_terms(np.asarray(parts, dtype=float), req.combine)
     else:
         grid = sorted({t_star * f for f in (0.25, 0.5, 1.0, 2.0, 4.0)} | {base})
     curve = [(t, total(t)) for t in grid if t > turning]  # a shorter T leaves no dwell
-    return Readiness(t_star is not None, t_star, limit, target, req.combine, base, curve)
+    return Readiness(t_star is not None, t_star, limit, target, req.combine, base, curve, floor)
+
+
+FLOOR_SHARE = 0.99
+"""The share of the least total (of its square for an RSS) that :func:`floor_terms` names."""
+
+
+def floor_terms(parts: np.ndarray, combine: str) -> tuple[tuple[str, float], ...]:
+    """The terms that make a total, largest first, until they make :data:`FLOOR_SHARE` of it.
+
+    ``parts``: each term's ΔA (rad, TERMS order); ``combine``: ``rss`` (shares of the sum of
+    squares) or ``sum``. Terms of zero ΔA are never named.
+    """
+    weights = parts**2 if combine == "rss" else np.abs(parts)
+    whole = float(weights.sum())
+    out: list[tuple[str, float]] = []
+    taken = 0.0
+    for i in np.argsort(-weights, kind="stable"):
+        if weights[i] <= 0 or (out and taken >= FLOOR_SHARE * whole):
+            break
+        out.append((TERM_IDS[int(i)], float(parts[i])))
+        taken += float(weights[i])
+    return tuple(out)
