@@ -14,9 +14,9 @@ from dataclasses import dataclass, replace
 from gyroreq.errors import InfeasibleError, InputError
 from gyroreq.inputs.allocation_spec import parse_allocation
 from gyroreq.inputs.spec import Spec
+from gyroreq.model import sensitivities
 from gyroreq.model.dwells import single_axis_mode
 from gyroreq.model.procedure import Procedure, named_procedure
-from gyroreq.model import sensitivities
 from gyroreq.solve.inverse import InverseResult, Readiness, compute_allocation, solve_readiness
 from gyroreq.terms import TERM_IDS
 
