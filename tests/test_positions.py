@@ -11,8 +11,22 @@ Closed forms (derived here, level case unless said otherwise; W = Ω cos φ, T t
   −(T_d + τ)/(2T)·δω; the order 0, 180, 180, 0 gives (u₀ − u₁ − u₂ + u₃)/4 = 0;
 * an indexing angle error ε per stop: the stop's dwell reads R_z(−ε)·m, so the case-frame
   mean turns by −ε/P per stopped dwell: σ_A = ε/2 (2 positions), ε·√3/4 (4 positions);
-* a bias step Δ at each turn (1σ per turn): 2 positions Δ/2 per axis, 0, 180, 180, 0:
-  (−Δ₁ + Δ₂)/4, σ = Δ·√2/4 per axis;
+* a bias change Δ at the turns (1σ, every gyro axis), three-axis level: the case-frame
+  horizontal mean is Σ_p R_z(β_p)·b_p/P, so for unit factors L_pr of the time law
+  Var(δω_x) = Var(δω_y) = Σ_r |Σ_p L_pr·e^{iβ_p}|²/P² (the x gyro gives Re, the y gyro Im,
+  and δω_x, δω_y are uncorrelated), σ_A = √(Σ_r |Σ_p L_pr e^{iβ_p}|²)/(P·W) at any heading.
+  ``cumulative`` (a step at each turn, kept): the factor of turn j is the tail sum over the
+  dwells from that turn on; ``independent`` (each stop its own offset from the first
+  stop's): the sum over the stop's dwells. With e^{iβ} = 1, i, −1, −i:
+  2 positions (1, −1): both |−1|² = 1, Δ/(2W);
+  4 positions (1, i, −1, −i): tails −1, −1 − i, −i → 1 + 2 + 1 = 4, Δ/(2W); stops i, −1, −i
+  → 3, Δ√3/(4W);
+  0, 180, 180, 0 (1, −1, −1, 1; stops 0, 1, 1, 2): tails −1, 1 → 2, Δ√2/(4W); stops −2, 1
+  → 5, Δ√5/(4W): the independent law gives √(5/2) ≈ 1.58× the cumulative one;
+  0, 90, 180, 270, 270, 180, 90, 0 (stops 0, 1, 2, 3, 3, 4, 5, 6): tails −1, −1 − i, −i, i,
+  1 + i, 1 → 8, Δ√2/(4W); stops i, −1, −2i, −1, i, 1 → 9, 3Δ/(8W);
+* one gyro, 0, 180, 180, 0: u_y = Σ_p cos β_p·m_p/4 (the columns cos β_p and 1 are
+  orthogonal), the same sums as the x component above: the ratio of the laws is √(5/2) too;
 * one gyro, 2 positions: the half-difference (m₀ − m₁)/2 has no bias and white-noise
   variance N²/(2T_d); 4 positions: both components, each N²/(2T_d), and the atan2-type
   solution has σ_A = N/(W·√(2T_d)) at every heading.
@@ -21,6 +35,7 @@ Closed forms (derived here, level case unless said otherwise; W = Ω cos φ, T t
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -108,12 +123,53 @@ def test_indexing_terms_closed_forms():
                                ("2-symmetric", math.sqrt(5) / 4)):
         assert s(op_with(name), "indexing.angle_error") == pytest.approx(angle_factor, rel=1e-9)
     assert s(op_with("1"), "indexing.angle_error") == 0.0
-    op2 = op_with("2")
-    w = op2.horizontal_earth_rate
-    # a step Δ/2 per horizontal axis, RSS over x and y at heading A: (Δ/2)/W
-    assert s(op2, "indexing.repeatability") == pytest.approx(0.5 / w, rel=1e-9)
-    assert s(op_with("2-symmetric"), "indexing.repeatability") == pytest.approx(
-        math.sqrt(2) / 4 / w, rel=1e-9)
+
+
+REPEATABILITY_SUMS = {  # name: (P, Σ_r |Σ_p L_pr e^{iβ_p}|² cumulative, independent); module doc
+    "2": (2, 1, 1), "4": (4, 4, 3), "2-symmetric": (4, 2, 5), "4-symmetric": (8, 8, 9)}
+
+
+@pytest.mark.parametrize("name", list(REPEATABILITY_SUMS))
+@pytest.mark.parametrize("heading", [30 * DEG, 100 * DEG])
+def test_repeatability_laws_closed_forms(name, heading):
+    positions, cumulative, independent = REPEATABILITY_SUMS[name]
+    op = op_with(name, heading=heading)
+    w = op.horizontal_earth_rate
+    for law, total in (("cumulative", cumulative), ("independent", independent)):
+        options = ModelOptions(axes="rss", quantization="sigma", repeatability_law=law)
+        assert s(op, "indexing.repeatability", options) == pytest.approx(
+            math.sqrt(total) / (positions * w), rel=1e-9), law
+    # the default is the independent law
+    assert s(op, "indexing.repeatability") == pytest.approx(
+        math.sqrt(independent) / (positions * w), rel=1e-9)
+
+
+def test_the_independent_law_is_1_58_times_the_cumulative_for_the_symmetric_order():
+    """0, 180, 180, 0: √5/4 against √2/4 (module doc), three-axis and one gyro alike; for
+    4 positions the independent law is the smaller, √3/2 of the cumulative one."""
+    def ratio(name, configuration="three-axis"):
+        op = op_with(name, configuration=configuration)
+        return (s(op, "indexing.repeatability", replace(OPTIONS, repeatability_law="independent"))
+                / s(op, "indexing.repeatability", replace(OPTIONS, repeatability_law="cumulative")))
+
+    assert ratio("2-symmetric") == pytest.approx(math.sqrt(5 / 2), rel=1e-9)
+    assert round(math.sqrt(5 / 2), 2) == 1.58
+    assert ratio("2-symmetric", "single-axis") == pytest.approx(math.sqrt(5 / 2), rel=1e-9)
+    assert ratio("2") == pytest.approx(1.0, rel=1e-9)
+    assert ratio("4") == pytest.approx(math.sqrt(3) / 2, rel=1e-9)
+
+
+def test_time_factors_of_the_repeatability_laws():
+    """0, 180, 180, 0 (stops 0, 1, 1, 2): independent, one column per stop after the first
+    (the stop's own offset); cumulative, one per turn, ones from that turn on."""
+    p = named_procedure("2-symmetric", TAU)
+    np.testing.assert_array_equal(time_factors(p, T, "turn", repeatability="independent"),
+                                  [[0, 0], [1, 0], [1, 0], [0, 1]])
+    np.testing.assert_array_equal(time_factors(p, T, "turn", repeatability="cumulative"),
+                                  [[0, 0], [1, 0], [1, 0], [1, 1]])
+    np.testing.assert_array_equal(time_factors(p, T, "turn"), time_factors(p, T, "stop"))
+    with pytest.raises(ValueError, match="repeatability law 'walk'"):
+        time_factors(p, T, "turn", repeatability="walk")
 
 
 def test_single_gyro_two_and_four_positions():

@@ -14,13 +14,16 @@ import math
 
 import numpy as np
 
+from gyroreq.model.operating_point import REPEATABILITY_LAWS
 from gyroreq.model.procedure import Procedure
 
 TIME_LAWS: tuple[str, ...] = ("constant", "in_run", "pulse", "white", "walk", "stop", "turn")
 """``constant``: the same in every dwell; ``in_run``: the in-run bias change under the
 model's ``in_run`` law; ``pulse``: one pulse count per dwell, independent; ``white``: white
 noise averaged over each dwell; ``walk``: a random walk from turn-on; ``stop``: one
-independent error per stop after a turn; ``turn``: a step at every turn, cumulative."""
+independent error per stop after a turn; ``turn``: a bias change at every turn, under the
+repeatability law (:data:`REPEATABILITY_LAWS`)."""
+
 
 
 def random_walk_covariance(intervals: np.ndarray | list[tuple[float, float]]) -> np.ndarray:
@@ -47,7 +50,8 @@ def _factor(cov: np.ndarray) -> np.ndarray:
 
 
 def time_factors(procedure: Procedure, total_time: float, law: str, in_run: str = "ramp",
-                 in_run_weight: float | None = None) -> np.ndarray:
+                 in_run_weight: float | None = None,
+                 repeatability: str = "independent") -> np.ndarray:
     """L (P × r): the error's effect on the dwell means per unit of the error.
 
     ``constant``: ones (a body-frame constant; cancels where the demodulation sums to 0).
@@ -60,7 +64,10 @@ def time_factors(procedure: Procedure, total_time: float, law: str, in_run: str 
     ``walk`` (K): the covariance of K·W(t) from turn-on (one dwell: T/3, so √(T/3)).
     ``stop``: one unit column per stop after the first (a turn's angle error ε_j, 1σ, is
     shared by the dwells at that stop); none without turns.
-    ``turn``: one unit column per turn, ones from that turn on (a bias step Δ_j at turn j).
+    ``turn`` (Δ, 1σ), under the ``repeatability`` law (:data:`REPEATABILITY_LAWS`):
+    ``independent``: one unit column per stop after the first (the stop's own bias offset
+    δ_s, shared by its dwells: the columns of ``stop``); ``cumulative``: one unit column per
+    turn, ones from that turn on (a bias step Δ_j at turn j, kept). None without turns.
     """
     n = procedure.positions
     if law == "constant":
@@ -82,10 +89,14 @@ def time_factors(procedure: Procedure, total_time: float, law: str, in_run: str 
     if law == "walk":
         return _factor(random_walk_covariance(procedure.intervals(total_time)))
     stops = np.asarray(procedure.stops())
-    if law == "stop":
-        return (stops[:, None] == np.arange(1, stops.max() + 1)[None, :]).astype(float)
+    later = np.arange(1, stops.max() + 1)[None, :]
+    if law == "stop" or (law == "turn" and repeatability == "independent"):
+        return (stops[:, None] == later).astype(float)
+    if law == "turn" and repeatability == "cumulative":
+        return (stops[:, None] >= later).astype(float)
     if law == "turn":
-        return (stops[:, None] >= np.arange(1, stops.max() + 1)[None, :]).astype(float)
+        raise ValueError(f"unknown repeatability law {repeatability!r}: expected one of "
+                         f"{', '.join(REPEATABILITY_LAWS)}")
     raise ValueError(f"unknown time law {law!r}")
 
 

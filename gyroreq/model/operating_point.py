@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import Literal
+from typing import Literal, get_args
 
 from gyroreq.model.procedure import ONE_POSITION, Procedure
 
@@ -17,6 +17,7 @@ Axes = Literal["worst", "rss"]
 Quantization = Literal["worst", "paper", "sigma"]
 Algorithm = Literal["atan2", "arcsin-arccos"]
 InRunLaw = Literal["ramp", "random_walk", "step"]
+RepeatabilityLaw = Literal["independent", "cumulative"]
 
 @dataclass(frozen=True)
 class Reading:
@@ -50,6 +51,15 @@ IN_RUN_WEIGHTS: dict[str, float] = {
 Var(mean) = δω²·∫₀¹∫₀¹ min(u, v) du dv = δω²/3, so w = 1/√3;
 ``step``: the bias steps by δω at turn-on and stays (the conservative bound), w = 1.
 """
+
+REPEATABILITY_LAWS: tuple[str, ...] = get_args(RepeatabilityLaw)
+"""How the bias changes at the turns (the ``turn`` law; docs/model.md, "Multi-position
+alignment"). ``independent``: each stop after a turn has its own offset δ_s from the first
+stop's bias, independent, 1σ Δ (b_s = b_0 + δ_s; the offsets do not add up);
+``cumulative``: each turn adds a step Δ_j, kept to the end (b_s = b_0 + Σ_{j≤s} Δ_j, a
+random walk over the turns). One turn: the same. The default ``independent`` is the larger
+for the symmetric orders (√(5/2) ≈ 1.58× for 0°, 180°, 180°, 0°), not for every order
+(√3/2 ≈ 0.87× for 0°, 90°, 180°, 270°)."""
 
 QUANTIZATION_FACTOR: dict[str, float] = {
     "paper": math.sqrt(2.0),
@@ -104,7 +114,8 @@ class ModelOptions:
     ``algorithm``: the estimator of ``strict`` (``atan2``: levelling from the direction
     of the mean specific force, heading from both horizontal projections;
     ``arcsin-arccos``: the paper's). ``in_run``: the law of the in-run bias change;
-    ``in_run_weight`` overrides its weight w.
+    ``in_run_weight`` overrides its weight w. ``repeatability_law``: how the gyro bias
+    changes at the turns of a procedure (``indexing.repeatability``; :data:`REPEATABILITY_LAWS`).
     """
 
     form: Form = "strict"
@@ -113,6 +124,7 @@ class ModelOptions:
     quantization: Quantization = "worst"
     algorithm: Algorithm = "atan2"
     in_run: InRunLaw = "ramp"
+    repeatability_law: RepeatabilityLaw = "independent"
 
     @property
     def quantization_factor(self) -> float:

@@ -540,8 +540,10 @@ def indexing_angle_error(lin: Linearization, op: OperatingPoint, options: ModelO
 
 
 def indexing_repeatability(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
-    """Bias change across a turn Δω_t (rad/s, 1σ per turn and gyro axis): a gyro bias step at
-    each turn, kept to the end; time law ``turn``."""
+    """Bias change across a turn Δω_t (rad/s, 1σ per turn and gyro axis): a gyro bias change
+    at each turn, one component per axis; time law ``turn`` under ``options.repeatability_law``
+    (``independent``: each stop's own offset from the first stop's bias; ``cumulative``: a
+    step at each turn, kept to the end)."""
     return _axis_rows(lin, "gyro", _ones(lin))
 
 
@@ -570,7 +572,7 @@ def perturbation(lin: Linearization, op: OperatingPoint, options: ModelOptions,
     term = TERM_BY_ID[term_id]
     function = TERM_FUNCTIONS[term_id]
     factors = time_factors(op.procedure, op.alignment_time, term.time, options.in_run,
-                           options.in_run_weight)                                   # (P, r)
+                           options.in_run_weight, options.repeatability_law)        # (P, r)
     total: np.ndarray | None = None
     scale: np.ndarray | None = None
     for p in range(op.procedure.positions):
@@ -622,7 +624,7 @@ def coefficients(lin: Linearization, op: OperatingPoint, options: ModelOptions,
     """
     term = TERM_BY_ID[term_id]
     factors = time_factors(op.procedure, op.alignment_time, term.time, options.in_run,
-                           options.in_run_weight)                                   # (P, r)
+                           options.in_run_weight, options.repeatability_law)        # (P, r)
     return _weighted(dwell_coefficients(lin, op, options, term_id), factors[None],
                      op.procedure.indexed, term_id, options)[0]
 
@@ -636,7 +638,8 @@ def time_factors_over_time(procedure: Procedure, times: np.ndarray, law: str,
     law or an explicit ``in_run_weight``) is formed once and repeated.
     """
     def at(t: float) -> np.ndarray:
-        return time_factors(procedure, t, law, options.in_run, options.in_run_weight)
+        return time_factors(procedure, t, law, options.in_run, options.in_run_weight,
+                            options.repeatability_law)
 
     timeless = law in ("constant", "stop", "turn") or (
         law == "in_run" and (options.in_run_weight is not None or options.in_run == "step"))
