@@ -31,7 +31,8 @@ Physics, one small function each:
   angles and the procedure's estimator run: :func:`simulate_indexed_runs`. The drifts and
   bias walks run on through the turns (the walks' state is carried from dwell to dwell,
   :func:`dwell_output`), the turntable's errors (``indexing.angle_error`` per stop,
-  ``indexing.repeatability`` per turn and axis) are drawn per run (:class:`TurnErrors`).
+  ``indexing.repeatability`` per turn and axis, a stop's own offset or a step kept by the
+  repeatability law) are drawn per run (:class:`TurnErrors`).
   One position is simulated exactly as before: no extra draw, the same arithmetic.
 
 The Wiener processes are sampled exactly at the sample instants (the pair of a
@@ -72,10 +73,12 @@ from gyroreq.model import ModelOptions, OperatingPoint, alignment, estimator, st
 from gyroreq.model.dwells import demodulation
 from gyroreq.model.operating_point import (
     IN_RUN_WEIGHTS,
+    REPEATABILITY_LAWS,
     Algorithm,
     Configuration,
     InRunLaw,
     ModelDomainError,
+    RepeatabilityLaw,
     check_single_axis_heading,
 )
 from gyroreq.model.procedure import ONE_POSITION, Procedure
@@ -247,9 +250,11 @@ class TurnErrors:
 
     ``angle[:, j]`` is ε_j (rad), the angle error of the stop after turn j + 1: the sensor
     stops at β_p + ε_j instead of the commanded β_p (the first stop, before any turn, has
-    none). ``step[:, j, k]`` is Δ_jk (rad/s), the gyro bias step of axis k at turn j + 1,
-    kept to the end (docs/model.md, "Multi-position alignment"; the terms
-    ``indexing.angle_error`` and ``indexing.repeatability``, time laws ``stop`` and ``turn``).
+    none). ``step[:, j, k]`` is Δ_jk (rad/s), the gyro bias change of axis k at turn j + 1:
+    under the repeatability law ``independent`` the offset of the stop it begins from the
+    first stop's bias, under ``cumulative`` a step kept to the end (:meth:`bias_offset`;
+    docs/model.md, "Multi-position alignment"; the terms ``indexing.angle_error`` and
+    ``indexing.repeatability``, time laws ``stop`` and ``turn``).
     """
 
     angle: np.ndarray
@@ -267,16 +272,24 @@ class TurnErrors:
         """ε of stop ``stop`` (0: the start, no error), per run."""
         return 0.0 if stop == 0 else self.angle[:, stop - 1]
 
-    def bias_steps(self, stop: int) -> np.ndarray:
-        """Σ_{j < stop} Δ_j: the gyro bias gained by the turns before stop ``stop``, (runs, 3)."""
-        return self.step[:, :stop, :].sum(axis=1)
+    def bias_offset(self, stop: int, law: RepeatabilityLaw) -> np.ndarray:
+        """The gyro bias of stop ``stop`` less the first stop's, (runs, 3), under the
+        repeatability ``law``: ``independent`` Δ_{stop−1}, the stop's own offset;
+        ``cumulative`` Σ_{j < stop} Δ_j, the steps of the turns so far (0 at the first stop)."""
+        if law == "independent":
+            return self.step[:, stop - 1, :] if stop else np.zeros((self.step.shape[0], 3))
+        if law == "cumulative":
+            return self.step[:, :stop, :].sum(axis=1)
+        raise ValueError(f"unknown repeatability law {law!r}: expected one of "
+                         f"{', '.join(REPEATABILITY_LAWS)}")
 
 
 @dataclass(frozen=True)
 class RunErrors:
     """Gyro and accelerometer errors of a batch of runs.
 
-    ``turntable``: the turntable's errors of a multi-position procedure (None: none).
+    ``turntable``: the turntable's errors of a multi-position procedure (None: none);
+    ``repeatability_law``: how its bias changes act (:meth:`TurnErrors.bias_offset`).
     ``dwell_phase``: (runs, P − 1, 2, 3), the quantiser phases (fractions of a pulse, gyro
     then accelerometer) at the start of dwells 2 … P; None: every dwell starts at the
     triad's ``phase`` (see :func:`simulate_indexed_runs`).
@@ -286,14 +299,22 @@ class RunErrors:
     accel: TriadErrors
     turntable: TurnErrors | None = None
     dwell_phase: np.ndarray | None = None
+    repeatability_law: RepeatabilityLaw = "independent"
 
     @classmethod
-    def zeros(cls, runs: int, in_run: InRunLaw = "ramp") -> RunErrors:
-        """No error; both triads' in-run bias follows the law ``in_run``."""
+    def zeros(cls, runs: int, in_run: InRunLaw = "ramp",
+              repeatability_law: RepeatabilityLaw = "independent") -> RunErrors:
+        """No error; both triads' in-run bias follows the law ``in_run``, the turntable's
+        bias changes the ``repeatability_law``."""
         if in_run not in IN_RUN_LAWS:
             raise SimulationInputError(f"expected an in-run law among {', '.join(IN_RUN_LAWS)}, "
                                        f"got {in_run!r}", "model.in_run")
-        return cls(TriadErrors.zeros(runs, in_run), TriadErrors.zeros(runs, in_run))
+        if repeatability_law not in REPEATABILITY_LAWS:
+            raise SimulationInputError(f"expected a repeatability law among "
+                                       f"{', '.join(REPEATABILITY_LAWS)}, got {repeatability_law!r}",
+                                       "sensors.indexing.repeatability_law")
+        return cls(TriadErrors.zeros(runs, in_run), TriadErrors.zeros(runs, in_run),
+                   repeatability_law=repeatability_law)
 
     @property
     def runs(self) -> int:
@@ -794,7 +815,8 @@ def simulate_indexed_runs(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarra
     at dwell p the unit stands at β_p + ε (ε the stop's angle error, none at the first stop)
     and reads the body-frame truths of :func:`dwell_truths`; the instrument-frame errors
     (bias, scale factor, skews, g-sensitivity, in-run change) act on those truths as in one
-    position, plus the gyro bias steps of the turns so far (``indexing.repeatability``). The
+    position, plus the stop's gyro bias offset (``indexing.repeatability`` under
+    ``errors.repeatability_law``: the stop's own, or the steps of the turns so far). The
     in-run ramp runs over T, the bias walks from turn-on through the turns (over a turn of
     τ_i the unit walk moves by √τ_i·z, z a unit normal per sensor axis), the white noise is
     independent per dwell; the samples of a turn are discarded (:func:`dwell_output`). Each
@@ -833,7 +855,7 @@ def simulate_indexed_runs(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarra
     for p, stop in enumerate(procedure.stops()):
         rate_b, force_b = dwell_truths(rate_case, force_case,
                                        procedure.angles[p] + table.stop_angle(stop))
-        steps = table.bias_steps(stop)
+        steps = table.bias_offset(stop, errors.repeatability_law)
         for s, (triad, truth) in enumerate(zip(triads, (rate_b, force_b), strict=True)):
             for axis in sensor_axes(op.configuration):
                 phase = (triad.phase[:, axis] if p == 0 or errors.dwell_phase is None
@@ -1002,7 +1024,7 @@ def alone_means(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray, alone: 
         if procedure.indexed:
             rate_b, force_b = dwell_truths(rate_case, force_case,
                                            procedure.angles[p] + table.stop_angle(stop))
-            steps = table.bias_steps(stop)
+            steps = table.bias_offset(stop, alone.repeatability_law)
         for s, (triad, truth) in enumerate(zip(triads, (rate_b, force_b), strict=True)):
             drawn = float(record.white_density[s])
             if triad.noise_density > 0 and drawn == 0:
@@ -1112,17 +1134,20 @@ class StandardDraws:
 
 
 def errors_from_draws(draws: StandardDraws, levels: ErrorLevels, configuration: Configuration,
-                      in_run: InRunLaw = "ramp", procedure: Procedure = ONE_POSITION) -> RunErrors:
+                      in_run: InRunLaw = "ramp", procedure: Procedure = ONE_POSITION,
+                      repeatability_law: RepeatabilityLaw = "independent") -> RunErrors:
     """Scale standard draws into per-run sensor errors (terms at zero level stay zero).
 
     ``in_run``: the law of the in-run bias change. ``ramp``/``step``: d_k drawn per
     run and axis at the term's level; ``random_walk``: d_k = the term's 1σ (the walk
     is the random part, drawn in :func:`cumulative_output`). With turns in ``procedure``
     (``draws`` drawn for it): the turntable's terms per turn (and axis) at their level,
-    and the dwells' quantiser phases; without a turn the turntable's terms are not drawn.
+    and the dwells' quantiser phases; without a turn the turntable's terms are not drawn. The
+    repeatability draws act under ``repeatability_law`` (:meth:`TurnErrors.bias_offset`).
     """
     runs = draws.normal.shape[0]
-    errors = RunErrors.zeros(runs, in_run).with_phases(draws.phase[:, 0], draws.phase[:, 1])
+    errors = RunErrors.zeros(runs, in_run, repeatability_law).with_phases(draws.phase[:, 0],
+                                                                         draws.phase[:, 1])
     if draws.dwell_phase is not None:
         errors = replace(errors, dwell_phase=draws.dwell_phase)
     for i, tid in enumerate(TERM_IDS):
@@ -1236,7 +1261,8 @@ def simulate_chunk(task: ChunkTask) -> np.ndarray:
     runs = task.stop - task.start
     gens = run_generators(task.seed, task.start, task.stop)
     draws = StandardDraws.draw(gens, op.procedure)
-    errors = errors_from_draws(draws, task.levels, op.configuration, options.in_run, op.procedure)
+    errors = errors_from_draws(draws, task.levels, op.configuration, options.in_run, op.procedure,
+                               options.repeatability_law)
     pitch, roll = draws.tilt_sign[:, 0] * op.max_tilt, draws.tilt_sign[:, 1] * op.max_tilt
     indexed = op.procedure.indexed
     record = NoiseRecord.empty(runs, op.procedure.positions if indexed else 1) if task.terms else None
@@ -1259,7 +1285,7 @@ def simulate_chunk(task: ChunkTask) -> np.ndarray:
     truths = true_outputs(op, pitch, roll)
     means = [alone_means(op, pitch, roll, errors_from_draws(draws, task.levels.only(tid),
                                                             op.configuration, options.in_run,
-                                                            op.procedure),
+                                                            op.procedure, options.repeatability_law),
                          record, task.rate_hz, schedule, truths)
              for tid in task.terms]
     k = len(task.terms)  # one estimator call for every term: the runs of term j are rows j·runs …
@@ -1277,8 +1303,9 @@ def monte_carlo(op: OperatingPoint, levels: ErrorLevels, runs: int, seed: int,
     Each run: tilt signs ±θ (``op.max_tilt``) for pitch and roll at random, the
     errors drawn, the quantiser phases random, the noise from the run's own
     stream. ``options`` (default :class:`ModelOptions`) give the estimator
-    (:func:`gyroreq.model.estimator`) and the in-run law (``options.in_run``; an
-    explicit ``in_run_weight`` is not a law and is not simulated). A multi-position
+    (:func:`gyroreq.model.estimator`), the in-run law (``options.in_run``; an
+    explicit ``in_run_weight`` is not a law and is not simulated) and the repeatability
+    law (``options.repeatability_law``). A multi-position
     procedure (``op.procedure.indexed``) is simulated by :func:`simulate_indexed_runs`
     with the turntable's errors and each dwell's quantiser phase drawn per run. Runs are
     processed in chunks of about ``chunk_bytes`` per work array (one dwell's samples,
@@ -1342,11 +1369,12 @@ def expectation_options(op: OperatingPoint, options: ModelOptions | None = None)
     ``quantization: sigma``, the estimator the simulator runs
     (:func:`gyroreq.model.estimator` of the caller's options: arcsin-arccos for
     ``form: paper`` or one gyro), the caller's in-run law and that law's own weight w
-    (an explicit ``in_run_weight`` is not simulated).
+    (an explicit ``in_run_weight`` is not simulated) and the caller's repeatability law.
     """
     options = ModelOptions() if options is None else options
     return ModelOptions(form="strict", axes="rss", in_run_weight=None, quantization="sigma",
-                        algorithm=estimator(op, options), in_run=options.in_run)
+                        algorithm=estimator(op, options), in_run=options.in_run,
+                        repeatability_law=options.repeatability_law)
 
 
 def expected_sigmas(op: OperatingPoint, levels: ErrorLevels, duration: float,
@@ -1367,7 +1395,8 @@ def expected_sigmas(op: OperatingPoint, levels: ErrorLevels, duration: float,
     (:attr:`DwellSchedule.total`); the strict model applies each term's time law over the
     dwells and the demodulation (:func:`gyroreq.model.strict.perturbation`), the turntable's
     terms included (``indexing.angle_error``: ε per stop after a turn, ``stop``;
-    ``indexing.repeatability``: a bias step per turn and axis, ``turn``). Quantisation then
+    ``indexing.repeatability``: a bias change per turn and axis, ``turn`` under the
+    repeatability law). Quantisation then
     has one independent count per dwell and axis (each dwell starts at its own phase), with
     r_p = frac(θ_p/μ) of the dwell's own true increment under ``fixed_end_phase``.
     """
