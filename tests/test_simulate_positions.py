@@ -21,12 +21,18 @@ and 180°, the indexed estimator at 0, 90, 180, 270°):
 * the analytic side against closed forms of the level case (W = Ω cos φ, T_d the dwell,
   τ the turn): angle random walk N/(W√(T − τ)) (2 positions) and N/(W√(T − 3τ))
   (4 positions), three-axis; N/(W|sin A_y|√(2T_d)) and N/(W√(2T_d)) for one gyro; the
-  indexing angle error ε/2 and ε√3/4; a bias step Δ per turn Δ/(2W) for 2 and 4
-  positions; a ramp (T_d + τ)/(2T)·δω/W; the rate random walk K√((2T_d/3 + τ)/4)/W,
-  2 positions, the walk moving through the turn (frozen during it, it would give
+  indexing angle error ε/2 and ε√3/4; a bias change Δ at the turns (every gyro axis):
+  ``cumulative`` (a step per turn, kept) Δ/(2W) for 2 and 4 positions, ``independent`` (each
+  stop its own offset from the first stop's, the default) Δ/(2W) and Δ√3/(4W)
+  (tests/test_positions.py derives both); a ramp (T_d + τ)/(2T)·δω/W; the rate random
+  walk K√((2T_d/3 + τ)/4)/W, 2 positions, the walk moving through the turn (frozen during it, it would give
   K√(T_d/6)/W: 13 % less here, twice the tolerance, so the per-term check sees it);
 * the constant biases cancel: bias-only runs give |ΔA| < 1e-9 rad with one gyro (any
   tilt) and three-axis at zero tilt;
+* the two repeatability laws, simulated: a stop's bias is exactly its own offset or the sum
+  of the steps so far (a deterministic run), and each law's σ matches its analytic σ for
+  0°, 180°, 180°, 0°, where they differ by ≈ 1.58× (nine times the tolerance), and for
+  4 positions, where the cumulative law is the larger;
 * a run depends only on the seed and its index; ``gyroreq simulate`` of a multi-position
   spec runs and its documents name the procedure.
 
@@ -47,6 +53,7 @@ from gyroreq.analyses.simulate import (
     RunErrors,
     expected_sigmas,
     monte_carlo,
+    monte_carlo_terms,
     simulate_runs,
 )
 from gyroreq.cli import main
@@ -106,12 +113,14 @@ def tilt_cases(op):
     return [strict.Case(op.heading, p * op.max_tilt, r * op.max_tilt) for p in (1, -1) for r in (1, -1)]
 
 
-def analytic_sigma(op, term, law, value):
-    """1σ of ΔA of ``term`` alone at 1σ ``value``, from the strict coefficients at the tilt cases."""
+def analytic_sigma(op, term, law, value, repeatability="independent"):
+    """1σ of ΔA of ``term`` alone at 1σ ``value``, from the strict coefficients at the tilt
+    cases (``law``: the in-run law; ``repeatability``: the repeatability law)."""
     lin = strict.linearize(op, tilt_cases(op), "atan2")
     if term.endswith(".quantization"):
         return value * math.sqrt(np.mean(_dwell_count_variance(op, lin, term, value)))
-    options = ModelOptions(axes="rss", quantization="sigma", in_run=law)
+    options = ModelOptions(axes="rss", quantization="sigma", in_run=law,
+                           repeatability_law=repeatability)
     c = strict.coefficients(lin, op, options, term)  # (cases, components) per unit error
     return value * math.sqrt(np.mean(np.sum(c**2, axis=1)))
 
@@ -158,8 +167,8 @@ def test_expected_sigmas_is_the_strict_model_over_the_dwells(configuration, name
         np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-18)
 
 
-def _s(op, term, law="ramp"):
-    return analytic_sigma(op, term, law, 1.0)
+def _s(op, term, law="ramp", repeatability="independent"):
+    return analytic_sigma(op, term, law, 1.0, repeatability)
 
 
 def test_closed_forms_three_axis_level():
@@ -171,8 +180,12 @@ def test_closed_forms_three_axis_level():
     assert _s(two, "indexing.angle_error") == pytest.approx(0.5, rel=1e-9)
     assert _s(four, "indexing.angle_error") == pytest.approx(math.sqrt(3) / 4, rel=1e-9)
     # a step Δ at each turn: 2 positions −Δ_h/2; 4 positions Δ₁, Δ₂, Δ₃ weighted 1/16, 2/16, 1/16
+    for name, op in (("2", two), ("4", four)):
+        assert _s(op, "indexing.repeatability", repeatability="cumulative") == pytest.approx(
+            0.5 / W, rel=1e-9), name
+    # each stop its own offset: 2 positions the same; 4 positions three stops of 1/16 each
     assert _s(two, "indexing.repeatability") == pytest.approx(0.5 / W, rel=1e-9)
-    assert _s(four, "indexing.repeatability") == pytest.approx(0.5 / W, rel=1e-9)
+    assert _s(four, "indexing.repeatability") == pytest.approx(math.sqrt(3) / 4 / W, rel=1e-9)
     # ramp δω·t/T: (u₀ − u₁)/2 with u_p the dwell mid-times over T
     assert _s(two, "gyro.in_run_bias") == pytest.approx((t2 + TAU) / (2 * T) / W, rel=1e-9)
     # rate random walk: Var((m₀ − m₁)/2) = (T_d/3 + (T_d + τ + T_d/3) − 2·T_d/2)/4
@@ -251,6 +264,57 @@ def test_angle_error_is_applied_exactly_at_each_stop():
     zero = np.zeros(2)
     got = simulate_runs(op, zero, zero, errors, RATE)
     np.testing.assert_allclose(got, eps[:, 0] / 2, rtol=1e-9)
+
+
+@pytest.mark.parametrize("law", ["independent", "cumulative"])
+def test_the_bias_of_each_stop_follows_the_repeatability_law(law):
+    """Three-axis, level, 0°, 180°, 180°, 0° (stops 0, 1, 1, 2) at heading A, draws d₁, d₂
+    per gyro axis: the stops' biases are (0, d₁, d₁, d₂) independent, (0, d₁, d₁, d₁ + d₂)
+    cumulative. The case-frame mean Σ_p R_z(β_p)·b_p/4 has δω_x = (−2d₁ₓ + d₂ₓ)/4 resp.
+    (−d₁ₓ + d₂ₓ)/4 (cos β = 1, −1, −1, 1; sin β = 0), likewise δω_y from the y gyro, and
+    δA = −(sin A·δω_x + cos A·δω_y)/W to first order (draws of 1e-10 rad/s: second order
+    ~1e-6 relative)."""
+    op = operating_point("three-axis", "2-symmetric", tilt=0.0)
+    d = np.array([[1e-10, -3e-10, 2e-10, 5e-10, 0.0, 0.0],   # (d₁ₓ, d₁ᵧ, d₁z, d₂ₓ, d₂ᵧ, d₂z)
+                  [-4e-10, 1e-10, 0.0, 2e-10, -2e-10, 7e-10]])
+    errors = RunErrors.zeros(2, "ramp", law).with_term("indexing.repeatability", d, "three-axis")
+    zero = np.zeros(2)
+    got = simulate_runs(op, zero, zero, errors, RATE)
+    first = -2 if law == "independent" else -1
+    wx = (first * d[:, 0] + d[:, 3]) / 4
+    wy = (first * d[:, 1] + d[:, 4]) / 4
+    np.testing.assert_allclose(got, -(math.sin(HEADING) * wx + math.cos(HEADING) * wy) / W,
+                               rtol=1e-5)
+
+
+LAW_CASES = [(cfg, name, law) for cfg, name in
+             [("three-axis", "2-symmetric"), ("single-axis", "2-symmetric"), ("three-axis", "4")]
+             for law in ("independent", "cumulative")]
+
+
+@pytest.mark.parametrize(("configuration", "name", "law"), LAW_CASES)
+def test_each_repeatability_law_sigma_matches_the_analytic_sigma(configuration, name, law):
+    """Simulated σ of ``indexing.repeatability`` alone against the analytic σ of the same law
+    (tilted 3°, heading 30°), within 4 standard errors of the RMS of 2000 runs (the module's
+    tolerance, ≈ 6.3 % for normal errors). The laws' analytic σ differ by far more than that
+    (√(5/2) ≈ 1.58 level for 0°, 180°, 180°, 0°; ≈ 0.87 for 4 positions), so a simulator
+    applying one law for the other fails. Each term alone (the per-term pass) is the same
+    runs."""
+    op = operating_point(configuration, name)
+    term = "indexing.repeatability"
+    options = ModelOptions(repeatability_law=law)
+    seed = 4000 + LAW_CASES.index((configuration, name, law))
+    errors, alone = monte_carlo_terms(op, LEVELS.only(term), RUNS, seed, RATE, [term],
+                                      options=options)
+    expected = analytic_sigma(op, term, "ramp", VALUES[term], law)
+    other = analytic_sigma(op, term, "ramp", VALUES[term],
+                           "cumulative" if law == "independent" else "independent")
+    tolerance = 4 * rms_relative_error(errors)
+    assert abs(expected / other - 1) > 2 * tolerance
+    rms = math.sqrt(np.mean(errors**2))
+    assert rms / expected == pytest.approx(1.0, abs=tolerance)
+    assert abs(np.mean(errors)) < 4 * rms / math.sqrt(RUNS)
+    np.testing.assert_allclose(alone[term], errors, rtol=0, atol=1e-9 * rms)
 
 
 # --------------------------------------------------------------------------- reproducibility, spec

@@ -627,8 +627,8 @@ def simulate_runs(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray, error
     per run (rad); ``generators`` (one per run) supply the noise and are needed
     only when some noise density is non-zero. The estimator is
     :func:`gyroreq.model.estimator` of ``options`` (default :class:`ModelOptions`:
-    ``atan2`` three-axis, ``arcsin-arccos`` single-axis). The in-run law is the one
-    carried by ``errors`` (:meth:`RunErrors.zeros`). A multi-position procedure
+    ``atan2`` three-axis, ``arcsin-arccos`` single-axis). The in-run and repeatability
+    laws are the ones carried by ``errors`` (:meth:`RunErrors.zeros`). A multi-position procedure
     (``op.procedure.indexed``) is simulated by :func:`simulate_indexed_runs` on its own
     dwell grid (``grid`` is then not used). ``record`` (:meth:`NoiseRecord.empty`, one
     position), if given, receives the noise every channel drew (for :func:`alone_means`).
