@@ -25,8 +25,9 @@ and 180°, the indexed estimator at 0, 90, 180, 270°):
   ``cumulative`` (a step per turn, kept) Δ/(2W) for 2 and 4 positions, ``independent`` (each
   stop its own offset from the first stop's, the default) Δ/(2W) and Δ√3/(4W)
   (tests/test_positions.py derives both); a ramp (T_d + τ)/(2T)·δω/W; the rate random
-  walk K√((2T_d/3 + τ)/4)/W, 2 positions, the walk moving through the turn (frozen during it, it would give
-  K√(T_d/6)/W: 13 % less here, twice the tolerance, so the per-term check sees it);
+  walk K√((2T_d/3 + τ)/4)/W, 2 positions, the walk moving through the turn (frozen during
+  it, it would give K√(T_d/6)/W: 13 % less here, twice the tolerance, so the per-term check
+  sees it);
 * the constant biases cancel: bias-only runs give |ΔA| < 1e-9 rad with one gyro (any
   tilt) and three-axis at zero tilt;
 * the two repeatability laws, simulated: a stop's bias is exactly its own offset or the sum

@@ -23,7 +23,7 @@ VERDICT_ORDER: dict[str | None, int] = {"met": 0, None: 1, "not_assessed": 1, "n
 
 OPERATING_POINT_FIELDS = ("latitude_deg", "alignment_time_s", "max_tilt_deg", "heading",
                           "configuration", "model", "algorithm", "axes", "in_run",
-                          "quantization", "gravity_mps2")
+                          "repeatability_law", "quantization", "gravity_mps2")
 
 
 def load_side(path: str) -> dict[str, Any]:

@@ -13,7 +13,7 @@ from typing import Any
 
 from gyroreq.inputs.conventions import CONVENTIONS, LEVELS, NUMERIC_LEVELS, kind_required
 from gyroreq.inputs.units import describe_dimension
-from gyroreq.model.operating_point import ALGORITHMS, IN_RUN_WEIGHTS
+from gyroreq.model.operating_point import ALGORITHMS, IN_RUN_WEIGHTS, REPEATABILITY_LAWS
 from gyroreq.model.procedure import NAMED_PROCEDURES
 from gyroreq.terms import TERMS, Term
 
@@ -263,7 +263,15 @@ def _allocation() -> dict[str, Any]:
 
 
 def _sensors() -> dict[str, Any]:
-    return _terms_by_group(_term_value, "sensor error terms; a term not given counts as zero")
+    """The error terms by group, and ``indexing.repeatability_law`` beside the term it rules."""
+    sensors = _terms_by_group(_term_value, "sensor error terms; a term not given counts as zero")
+    sensors["properties"]["indexing"]["properties"]["repeatability_law"] = {
+        "enum": list(REPEATABILITY_LAWS), "default": REPEATABILITY_LAWS[0],
+        "description": "how the gyro bias changes at the turns (indexing.repeatability Δ): "
+                       "independent (each stop after a turn its own offset of 1σ Δ from the "
+                       "first stop's bias; the larger for symmetric orders) or cumulative (a step "
+                       "of 1σ Δ at each turn, kept)"}
+    return sensors
 
 
 def _terms_by_group(value_schema: Callable[[Term], dict[str, Any]], description: str) -> dict[str, Any]:

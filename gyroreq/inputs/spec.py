@@ -29,10 +29,12 @@ from gyroreq.model.dwells import single_axis_mode
 from gyroreq.model.earth import NORMAL_GRAVITY_FORMULA, normal_gravity
 from gyroreq.model.operating_point import (
     READINGS,
+    REPEATABILITY_LAWS,
     SINGLE_AXIS_LIMIT,
     SINGLE_AXIS_WARNING,
     ModelOptions,
     OperatingPoint,
+    RepeatabilityLaw,
     reduced_heading,
 )
 from gyroreq.model.procedure import NAMED_PROCEDURES, Procedure, named_procedure
@@ -448,7 +450,8 @@ def _build(raw: dict[str, Any], ctx: ErrorContext) -> Spec:
         op = _operating_point(raw["alignment"], latitude, gravity, ctx)
         requirement = _requirement(raw.get("requirement"), ctx, latitude, latitude_range)
         options = _options(raw.get("model", {}), raw["alignment"], op, ctx,
-                           requirement.statistic if requirement else "sigma")
+                           requirement.statistic if requirement else "sigma",
+                           _repeatability_law(raw.get("sensors", {})))
         req_sigma = requirement.sigma if requirement else 1.0
         sensors = _sensors(raw.get("sensors", {}), req_sigma, ctx)
     except InputError as err:
@@ -611,9 +614,11 @@ def _heading(raw: object) -> float:
 
 
 def _options(model: dict[str, Any], alignment: dict[str, Any], op: OperatingPoint,
-             ctx: ErrorContext, statistic: str) -> ModelOptions:
+             ctx: ErrorContext, statistic: str,
+             repeatability_law: RepeatabilityLaw) -> ModelOptions:
     """The options of the judged reading: ``model.axes`` and ``model.quantization`` where
-    given (overrides), else those of the requirement's statistic (docs/model.md, "Readings")."""
+    given (overrides), else those of the requirement's statistic (docs/model.md, "Readings");
+    ``repeatability_law`` is ``sensors.indexing.repeatability_law`` (schema-checked)."""
     form = model.get("form", "strict")
     fixed_estimator = op.configuration == "single-axis" or form == "paper"
     algorithm = alignment.get("algorithm", "arcsin-arccos" if fixed_estimator else "atan2")
@@ -633,7 +638,16 @@ def _options(model: dict[str, Any], alignment: dict[str, Any], op: OperatingPoin
     return ModelOptions(form=form, axes=model.get("axes", reading.axes),
                         in_run_weight=None if weight is None else float(weight),
                         quantization=model.get("quantization", reading.quantization),
-                        algorithm=algorithm, in_run=model.get("in_run", "ramp"))
+                        algorithm=algorithm, in_run=model.get("in_run", "ramp"),
+                        repeatability_law=repeatability_law)
+
+
+def _repeatability_law(sensors: dict[str, Any]) -> RepeatabilityLaw:
+    """``sensors.indexing.repeatability_law`` (its enum checked by the schema); default
+    ``independent`` (docs/model.md, "Multi-position alignment")."""
+    law: RepeatabilityLaw = (sensors.get("indexing") or {}).get("repeatability_law",
+                                                                 REPEATABILITY_LAWS[0])
+    return law
 
 
 SEC_LATITUDE = re.compile(r"^\s*(?P<base>.+?)\s*\*\s*sec\s*\(\s*latitude\s*\)\s*$")

@@ -65,6 +65,7 @@ def operating_point_document(result: HasOperatingPoint) -> dict[str, Any]:
         "in_run": opt.in_run,
         "in_run_weight": opt.in_run_factor,
         "in_run_weight_override": opt.in_run_weight is not None,
+        "repeatability_law": opt.repeatability_law,
         "quantization": opt.quantization,
         "quantization_factor": opt.quantization_factor,
         "gravity_mps2": op.gravity,

@@ -41,7 +41,7 @@ SWEEP_FIELDS: tuple[str, ...] = ("site.latitude", "alignment.time", "alignment.m
 
 DIFF_FIELDS: tuple[str, ...] = ("latitude_deg", "alignment_time_s", "max_tilt_deg", "heading",
                                 "configuration", "model", "algorithm", "axes", "in_run",
-                                "quantization", "gravity_mps2", "procedure")
+                                "repeatability_law", "quantization", "gravity_mps2", "procedure")
 """The operating-point fields ``gyroreq diff`` compares
 (:data:`gyroreq.analyses.diff.OPERATING_POINT_FIELDS` and ``procedure``)."""
 
@@ -234,6 +234,8 @@ def _definitions() -> dict[str, Schema]:
             "in_run": _enum(["ramp", "random_walk", "step"], "the in-run bias law (model.in_run)"),
             "in_run_weight": _number("the in-run bias weight applied"),
             "in_run_weight_override": _boolean("whether model.in_run_weight was given"),
+            "repeatability_law": _enum(["independent", "cumulative"], "how the gyro bias "
+                                       "changes at the turns (sensors.indexing.repeatability_law)"),
             "quantization": _enum(["worst", "paper", "sigma"], "the pulse-value rule "
                                   "(model.quantization)"),
             "quantization_factor": _number("the pulse-value factor applied"),
