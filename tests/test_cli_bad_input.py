@@ -71,3 +71,24 @@ def test_high_latitude_warns_on_stderr(tmp_path, capsys):
     main(["report", str(path)])
     err = capsys.readouterr().err
     assert "warning" in err and "site.latitude" in err
+
+
+def test_unknown_repeatability_law_through_set_names_the_option(tmp_path, capsys):
+    """``--set indexing.repeatability_law=…`` is the term-id shortcut for
+    ``sensors.indexing.repeatability_law``: a good law reaches the report, an unknown one
+    exits 2 with one line naming the option."""
+    import json
+
+    path = write(tmp_path, FULL)
+    assert main(["report", str(path), "--format", "json",
+                 "--set", "indexing.repeatability_law=cumulative"]) in (0, 1)
+    assert json.loads(capsys.readouterr().out)["operating_point"]["repeatability_law"] == "cumulative"
+    out_file = tmp_path / "report.md"
+    assert main(["report", str(path), "-o", str(out_file),
+                 "--set", "indexing.repeatability_law=sometimes"]) == 2
+    captured = capsys.readouterr()
+    lines = captured.err.strip().splitlines()
+    assert len(lines) == 1, captured.err
+    assert "--set indexing.repeatability_law=sometimes: expected one of independent, cumulative" \
+        in lines[0]
+    assert not out_file.exists()

@@ -120,6 +120,7 @@ def test_defaults(tmp_path: Path) -> None:
         ("strict", "rss", "sigma")
     assert spec.options.in_run_weight is None and spec.options.in_run == "ramp"
     assert spec.options.in_run_factor == 0.5 and spec.options.algorithm == "atan2"
+    assert spec.options.repeatability_law == "independent"  # the conservative one
     assert spec.op.heading is None
     assert spec.op.max_tilt == pytest.approx(math.radians(5))
     assert spec.op.configuration == "three-axis"
@@ -128,6 +129,16 @@ def test_defaults(tmp_path: Path) -> None:
     assert spec.sensors == {}
     assert not spec.given_mask().any()
     np.testing.assert_array_equal(spec.values_si(), np.zeros(len(TERM_IDS)))
+
+
+@pytest.mark.parametrize("law", ["independent", "cumulative"])
+def test_repeatability_law_is_read_beside_its_term(tmp_path: Path, law: str) -> None:
+    data = with_(MINIMAL, "sensors.indexing", {"repeatability": "0.01 deg/h",
+                                               "repeatability_law": law})
+    spec = load_spec(write(tmp_path, data))
+    assert spec.options.repeatability_law == law
+    assert set(spec.sensors) == {"indexing.repeatability"}
+    assert spec.sensors["indexing.repeatability"].value_si == pytest.approx(0.01 * DEG_PER_H)
 
 
 def test_gravity_default_is_normal_gravity(tmp_path: Path) -> None:
@@ -341,6 +352,9 @@ BAD_FIELDS: list[tuple[str, dict[str, Any] | str, str, str]] = [
      "form: paper models the paper's arcsin-arccos estimator"),
     ("in-run-law-unknown", with_(FULL, "model.in_run", "linear"), "model.in_run",
      "expected one of ramp, random_walk, step"),
+    ("repeatability-law-unknown", with_(FULL, "sensors.indexing.repeatability_law", "random_walk"),
+     "sensors.indexing.repeatability_law", "expected one of independent, cumulative; got "
+     "'random_walk'"),
     ("g-sensitivity-dimension", with_(FULL, "sensors.gyro.g_sensitivity", "0.01 deg/h"),
      "sensors.gyro.g_sensitivity", "expected a g-dependent bias such as 'deg/h/g'"),
     ("rrw-negative", with_(FULL, "sensors.gyro.rate_random_walk", "-0.005 deg/h/sqrt(h)"),

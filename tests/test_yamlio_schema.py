@@ -13,6 +13,7 @@ from gyroreq.errors import InputError
 from gyroreq.inputs.schema import QUANTITY_FIELDS, spec_schema
 from gyroreq.inputs.yamlio import load_yaml
 from gyroreq.model.earth import normal_gravity
+from gyroreq.model.operating_point import REPEATABILITY_LAWS
 from gyroreq.terms import TERMS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -71,7 +72,10 @@ def test_schema_lists_every_term() -> None:
         group, key = term.id.split(".")
         assert key in sensors[group]["properties"]
         assert f"sensors.{term.id}" in QUANTITY_FIELDS
-    assert sum(len(g["properties"]) for g in sensors.values()) == len(TERMS)
+    # and one setting beside its term: the law of indexing.repeatability
+    law = sensors["indexing"]["properties"]["repeatability_law"]
+    assert law["enum"] == list(REPEATABILITY_LAWS) and law["default"] == "independent"
+    assert sum(len(g["properties"]) for g in sensors.values()) == len(TERMS) + 1
 
 
 def test_cyclone4_validates_against_the_schema() -> None:
