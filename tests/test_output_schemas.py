@@ -225,6 +225,7 @@ def test_enums_are_the_codes(schemas):
     op = defs["operating_point"]["properties"]
     for key, literal in (("model", operating_point.Form), ("algorithm", operating_point.Algorithm),
                          ("axes", operating_point.Axes), ("in_run", operating_point.InRunLaw),
+                         ("repeatability_law", operating_point.RepeatabilityLaw),
                          ("quantization", operating_point.Quantization)):
         assert op[key]["enum"] == list(get_args(literal)), key
     assert defs["configuration"]["enum"] == list(get_args(operating_point.Configuration))
