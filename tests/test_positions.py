@@ -477,3 +477,70 @@ def test_readiness_curve_stays_where_the_turns_leave_a_dwell(tmp_path):
     assert ready.alignment_time == pytest.approx(turning + core, rel=1e-6)  # T* = 3τ + 2(N/Wt)²
     assert ready.alignment_time / 4 < turning
     assert all(t > turning for t, _ in ready.curve) and len(ready.curve) >= 3
+
+
+# --------------------------------------------------------------------------- the report says which law
+
+LAW_SPECS = {  # name: (alignment.positions and tilt, the line of the indexing sensors)
+    "default": ("positions: 2-symmetric, max_tilt: 0 deg", "{repeatability: 0.01 deg/h}"),
+    "cumulative": ("positions: 2-symmetric, max_tilt: 0 deg",
+                   "{repeatability: 0.01 deg/h, repeatability_law: cumulative}"),
+    "one": ("positions: 1", "{repeatability: 0.01 deg/h}"),
+}
+
+
+def _law_spec(tmp_path, name):
+    positions, indexing = LAW_SPECS[name]
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(SPEC.replace("CONFIG", "three-axis").replace("POSITIONS", positions)
+                    .replace("MODEL", f"  indexing: {indexing}"), encoding="utf-8")
+    return path
+
+
+def test_the_report_carries_the_repeatability_law(tmp_path, capsys):
+    """operating_point.repeatability_law is the law used, and the term's ΔA follows it:
+    √5/4 against √2/4 (level, 0, 180, 180, 0; module doc), a ratio √(5/2)."""
+    import json
+
+    from gyroreq.cli import main
+
+    docs = {}
+    for name in LAW_SPECS:
+        assert main(["report", str(_law_spec(tmp_path, name)), "--format", "json"]) in (0, 1)
+        docs[name] = json.loads(capsys.readouterr().out)
+    assert [docs[n]["operating_point"]["repeatability_law"] for n in LAW_SPECS] == \
+        ["independent", "cumulative", "independent"]
+    arcmin = {n: {t["id"]: t for t in docs[n]["terms"]}["indexing.repeatability"]
+              ["azimuth_error_arcmin"] for n in ("default", "cumulative")}
+    assert arcmin["default"] / arcmin["cumulative"] == pytest.approx(math.sqrt(5 / 2), rel=1e-6)
+
+
+@pytest.mark.parametrize(("lang", "fmt"), [("en", "md"), ("en", "html"), ("en", "tex"),
+                                           ("ru", "md"), ("uk", "html")])
+def test_the_conventions_name_the_repeatability_law(tmp_path, lang, fmt):
+    """With turns, the conventions name the law and say what it means (the default: that it
+    is taken as the conservative one and where it is not the larger); with one position they
+    do not mention it."""
+    import html
+
+    from gyroreq.cli import main
+    from gyroreq.report.i18n import Translator
+
+    tr = Translator(lang)
+    pages = {}
+    for name in LAW_SPECS:
+        out = tmp_path / f"{name}.{fmt}"
+        extra = ["--standalone"] if fmt == "tex" else []
+        assert main(["report", str(_law_spec(tmp_path, name)), "--format", fmt, "--lang", lang,
+                     *extra, "-o", str(out)]) in (0, 1)
+        page = out.read_text(encoding="utf-8")
+        pages[name] = html.unescape(page) if fmt == "html" else page
+
+    def shown(text):  # as the page writes it (the tex escape turns ° and × into commands)
+        return text if fmt != "tex" else text.split("°")[0]
+
+    assert shown(tr("repeatability_law")) in pages["default"]
+    assert shown(tr("repeatability_law_independent")) in pages["default"]
+    assert shown(tr("repeatability_law_cumulative")) in pages["cumulative"]
+    assert shown(tr("repeatability_law_independent")) not in pages["cumulative"]
+    assert shown(tr("repeatability_law")) not in pages["one"]
