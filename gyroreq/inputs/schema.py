@@ -269,8 +269,8 @@ def _sensors() -> dict[str, Any]:
         "enum": list(REPEATABILITY_LAWS), "default": REPEATABILITY_LAWS[0],
         "description": "how the gyro bias changes at the turns (indexing.repeatability Δ): "
                        "independent (each stop after a turn its own offset of 1σ Δ from the "
-                       "first stop's bias; the larger for symmetric orders) or cumulative (a step "
-                       "of 1σ Δ at each turn, kept)"}
+                       "first stop's bias; the larger for 0, 180, 180, 0 deg) or cumulative (a "
+                       "step of 1σ Δ at each turn, kept)"}
     return sensors
 
 

@@ -25,7 +25,6 @@ independent error per stop after a turn; ``turn``: a bias change at every turn, 
 repeatability law (:data:`REPEATABILITY_LAWS`)."""
 
 
-
 def random_walk_covariance(intervals: np.ndarray | list[tuple[float, float]]) -> np.ndarray:
     """Cov(mean_p, mean_q) of a unit Wiener process W(t) averaged over each interval.
 

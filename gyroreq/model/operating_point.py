@@ -57,9 +57,9 @@ REPEATABILITY_LAWS: tuple[str, ...] = get_args(RepeatabilityLaw)
 alignment"). ``independent``: each stop after a turn has its own offset δ_s from the first
 stop's bias, independent, 1σ Δ (b_s = b_0 + δ_s; the offsets do not add up);
 ``cumulative``: each turn adds a step Δ_j, kept to the end (b_s = b_0 + Σ_{j≤s} Δ_j, a
-random walk over the turns). One turn: the same. The default ``independent`` is the larger
-for the symmetric orders (√(5/2) ≈ 1.58× for 0°, 180°, 180°, 0°), not for every order
-(√3/2 ≈ 0.87× for 0°, 90°, 180°, 270°)."""
+random walk over the turns). One turn: the same. The default ``independent`` is taken as the
+conservative law: it is the larger for 0°, 180°, 180°, 0° (√(5/2) ≈ 1.58×, three-axis level),
+though not for every order (√3/2 ≈ 0.87× for 0°, 90°, 180°, 270°)."""
 
 QUANTIZATION_FACTOR: dict[str, float] = {
     "paper": math.sqrt(2.0),
