@@ -69,6 +69,8 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "reference_title": "Published values",
         "reference_summary": ("the model reproduces {reproduced} of {compared} rows within their "
                               "printed rounding"),
+        "reference_not_compared": ("not compared: the published values hold for the inputs the "
+                                   "spec states, and this report's differ in {fields}"),
         "published": "Published ΔA",
         "model_value": "Model ΔA",
         "reproduced": "Reproduced",
@@ -136,11 +138,12 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "delta_a_sigma": "σ reading, ′",
         "delta_a_bound": "bound, ′",
         "reading_sigma": "the σ reading: each per-axis error an independent zero-mean variable at its 1σ (RSS over axes, a pulse count at μ/√6), totals RSS",
-        "reading_bound": "the bound: worst signs (Σ|·| over axes, one pulse), totals a linear sum; a bound built from 1σ inputs",
+        "reading_bound": "the bound: systematic errors at worst signs (Σ|·| over axes), quantization at one pulse, noise terms at their RSS over axes as in the σ reading; totals a linear sum; a bound built from the inputs at {level}",
         "reading_paper": "the paper's convention (its closed forms, pulse factor √2; totals RSS)",
         "reading_is": "The requirement is judged on {reading}.",
         "overrides_note": "{overrides} override the rules of the {statistic} reading.",
-        "other_readings": "Columns «σ reading» and «bound» give the other readings.",
+        "other_reading": "Column «{column}» gives the other reading.",
+        "other_readings": "Columns «{column}» and «{column2}» give the other readings.",
         "probability_of_meeting": "Probability that one unit meets it: {p} % (ΔA Gaussian with the σ reading's total).",
         "guard_band_rule": "Decision rule with a {g} % guard band: accept when the total ≤ {threshold}′; here: **{decision}**.",
         "accept": "accept",
@@ -158,7 +161,8 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "weight_override": "given explicitly",
         "validity": "Validity",
         "validity_valid": "first order holds: the exact estimator agrees within 10 % for every term and for the worst-sign total (exact {exact}′, first order {first}′).",
-        "validity_first_order_invalid": "first order does not hold: {reason}. The exact figures are in the column «{column}»; rows marked ⚠.",
+        "validity_first_order_invalid": "first order does not hold: {reason}. The exact figures are in the column «{column}».",
+        "validity_rows_marked": "Rows marked {mark}: the terms for which first order does not hold alone (the exact figure more than 10 % off, or none).",
         "validity_impossible": "{reason}. No azimuth error is given: none would mean anything.",
         "delta_a_exact": "ΔA exact, ′",
         "impossible": "gyrocompassing impossible",
@@ -239,6 +243,8 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "plot_delta_a": "ΔA, угл. мин ({level})",
         "reference_title": "Опубликованные значения",
         "reference_summary": "модель воспроизводит {reproduced} из {compared} строк в пределах округления",
+        "reference_not_compared": ("не сравниваются: опубликованные значения относятся к исходным "
+                                   "данным спецификации, а в этом отчёте отличаются {fields}"),
         "published": "Опубликованное ΔA",
         "model_value": "ΔA по модели",
         "reproduced": "Воспроизведено",
@@ -306,11 +312,12 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "delta_a_sigma": "по СКО, ′",
         "delta_a_bound": "граница, ′",
         "reading_sigma": "оценка по СКО: каждая погрешность по каждой оси — независимая центрированная величина с её СКО (СКО по осям, квантование μ/√6), итоги — СКО",
-        "reading_bound": "граница: наихудшие знаки (Σ|·| по осям, один импульс), итоги — линейная сумма; граница, построенная из значений 1σ",
+        "reading_bound": "граница: систематические погрешности с наихудшими знаками (Σ|·| по осям), квантование — один импульс, шумы — СКО по осям, как в оценке по СКО; итоги — линейная сумма; граница, построенная из значений {level}",
         "reading_paper": "соглашение статьи (её формулы, коэффициент квантования √2; итоги — СКО)",
         "reading_is": "Требование проверяется по оценке: {reading}.",
         "overrides_note": "{overrides} заменяют правила оценки «{statistic}».",
-        "other_readings": "Столбцы «по СКО» и «граница» дают другие оценки.",
+        "other_reading": "Столбец «{column}» даёт другую оценку.",
+        "other_readings": "Столбцы «{column}» и «{column2}» дают другие оценки.",
         "probability_of_meeting": "Вероятность выполнения для одного изделия: {p} % (ΔA гауссова с итогом оценки по СКО).",
         "guard_band_rule": "Правило решения с защитной полосой {g} %: принять, если итог ≤ {threshold}′; здесь: **{decision}**.",
         "accept": "принять",
@@ -328,7 +335,8 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "weight_override": "задан явно",
         "validity": "Применимость",
         "validity_valid": "первое приближение применимо: точный расчёт совпадает в пределах 10 % для каждой погрешности и для суммы наихудших знаков (точно {exact}′, первое приближение {first}′).",
-        "validity_first_order_invalid": "первое приближение неприменимо: {reason}. Точные значения — в столбце «{column}»; строки отмечены ⚠.",
+        "validity_first_order_invalid": "первое приближение неприменимо: {reason}. Точные значения — в столбце «{column}».",
+        "validity_rows_marked": "Строки, отмеченные {mark}, — погрешности, для которых первое приближение неприменимо и по отдельности (точное значение отличается более чем на 10 % или не существует).",
         "validity_impossible": "{reason}. Ошибка азимута не приводится: она не имела бы смысла.",
         "delta_a_exact": "ΔA точно, ′",
         "impossible": "гирокомпасирование невозможно",
@@ -410,6 +418,8 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "plot_delta_a": "ΔA, кут. хв ({level})",
         "reference_title": "Опубліковані значення",
         "reference_summary": "модель відтворює {reproduced} з {compared} рядків у межах округлення",
+        "reference_not_compared": ("не порівнюються: опубліковані значення стосуються вихідних "
+                                   "даних специфікації, а в цьому звіті відрізняються {fields}"),
         "published": "Опубліковане ΔA",
         "model_value": "ΔA за моделлю",
         "reproduced": "Відтворено",
@@ -477,11 +487,12 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "delta_a_sigma": "за СКВ, ′",
         "delta_a_bound": "межа, ′",
         "reading_sigma": "оцінка за СКВ: кожна похибка по кожній осі — незалежна центрована величина з її СКВ (СКВ по осях, квантування μ/√6), підсумки — СКВ",
-        "reading_bound": "межа: найгірші знаки (Σ|·| по осях, один імпульс), підсумки — лінійна сума; межа, побудована зі значень 1σ",
+        "reading_bound": "межа: систематичні похибки з найгіршими знаками (Σ|·| по осях), квантування — один імпульс, шуми — СКВ по осях, як в оцінці за СКВ; підсумки — лінійна сума; межа, побудована зі значень {level}",
         "reading_paper": "угода статті (її формули, коефіцієнт квантування √2; підсумки — СКВ)",
         "reading_is": "Вимогу перевіряють за оцінкою: {reading}.",
         "overrides_note": "{overrides} замінюють правила оцінки «{statistic}».",
-        "other_readings": "Стовпці «за СКВ» і «межа» дають інші оцінки.",
+        "other_reading": "Стовпець «{column}» дає іншу оцінку.",
+        "other_readings": "Стовпці «{column}» і «{column2}» дають інші оцінки.",
         "probability_of_meeting": "Імовірність виконання для одного виробу: {p} % (ΔA гауссова з підсумком оцінки за СКВ).",
         "guard_band_rule": "Правило рішення із захисною смугою {g} %: прийняти, якщо підсумок ≤ {threshold}′; тут: **{decision}**.",
         "accept": "прийняти",
@@ -499,7 +510,8 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "weight_override": "задано явно",
         "validity": "Застосовність",
         "validity_valid": "перше наближення застосовне: точний розрахунок збігається в межах 10 % для кожної похибки і для суми найгірших знаків (точно {exact}′, перше наближення {first}′).",
-        "validity_first_order_invalid": "перше наближення незастосовне: {reason}. Точні значення — у стовпці «{column}»; рядки позначено ⚠.",
+        "validity_first_order_invalid": "перше наближення незастосовне: {reason}. Точні значення — у стовпці «{column}».",
+        "validity_rows_marked": "Рядки, позначені {mark}, — похибки, для яких перше наближення незастосовне й окремо (точне значення відрізняється більш ніж на 10 % або не існує).",
         "validity_impossible": "{reason}. Похибка азимута не наводиться: вона не мала б сенсу.",
         "delta_a_exact": "ΔA точно, ′",
         "impossible": "гірокомпасування неможливе",
@@ -1702,6 +1714,17 @@ class Translator:
         return self("procedure_many", n=proc["positions"], angles=angles, turns=proc["turns"],
                     index=self.given(proc["index_time_s"]),
                     dwell=localize(f"{proc['dwell_s']:.4g}", self.lang))
+
+    def other_readings(self, shown: list[str]) -> str:
+        """The sentence that names the columns of the readings shown beside the judged one
+        (``shown``: ``sigma``, ``bound``; their headers ``delta_a_*``), empty for none."""
+        columns = [self(f"delta_a_{reading}") for reading in shown]
+        if not columns:
+            return ""
+        if len(columns) == 1:
+            return self("other_reading", column=columns[0])
+        first, second = columns
+        return self("other_readings", column=first, column2=second)
 
     def term_name(self, term_id: str) -> str:
         """The localised name of a term id such as ``gyro.bias_repeatability`` (an unknown id as is)."""
