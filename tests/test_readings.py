@@ -88,3 +88,21 @@ def test_json_names_the_reading_of_every_number(tmp_path, capsys):
     assert doc["total"]["rss_arcmin"] == doc["total"]["sigma_rss_arcmin"]
     assert doc["total"]["bound_sum_arcmin"] == pytest.approx(
         (f["bias_bound"] + f["q_bound"]) / ARCMIN, rel=1e-9)
+
+
+@pytest.mark.parametrize("sigma", [1, 3])
+def test_noise_enters_the_bound_as_its_rss(sigma):
+    """An angle random walk N is a rate error N/√T per gyro, independent per axis: its
+    components c = (−sin A, −cos A, 0)·N/(√T·W) combine by RSS in both readings, N/(√T·W) at
+    A = 30° (not the Σ|·| (|sin A| + |cos A|)·N/(√T·W) = 1.366× that of a systematic term),
+    at the requirement's level k: k·N/(√T·W). The bias beside it takes the worst signs."""
+    raw = spec("bound", sigma=sigma).raw
+    raw["sensors"]["gyro"]["random_walk"] = "0.002 deg/sqrt(h)"
+    rows = {t.id: t for t in compute_budget(load_spec(raw)).terms}
+    w = 7.2921150e-5 * math.cos(math.radians(45))
+    n = 0.002 * math.radians(1) / 60                      # rad/√s
+    rss = sigma * n / (math.sqrt(600) * w)
+    arw, bias = rows["gyro.random_walk"], rows["gyro.bias_repeatability"]
+    assert arw.bound_error == pytest.approx(rss, rel=1e-9)
+    assert arw.sigma_error == pytest.approx(rss, rel=1e-9)
+    assert bias.bound_error == pytest.approx(sigma * closed_forms(30.0)["bias_bound"], rel=1e-9)

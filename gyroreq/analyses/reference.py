@@ -12,16 +12,22 @@ A printed number is *reproduced* when the model's ΔA lies within half a unit of
 last printed digit (4.2′ → ±0.05′); an upper bound when the model's ΔA does not
 exceed it. The report shows the published value beside the model's and says which
 rows are reproduced; nothing is adjusted to match.
+
+The published values belong to the inputs the spec states (for Table 1: φ = 57°, T = 6 min,
+θ = 5°, ψ = 0, the paper's model, the Cyclone-4 sensors). A run whose operating point, model,
+reading or sensor values differ from them (``--set site.latitude='60 deg'``, ``--sensors``)
+compares nothing: the report names the fields that differ instead.
 """
 
 from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Any
 
 from gyroreq.errors import InputError
+from gyroreq.inputs.overrides import parse_override
 from gyroreq.inputs.spec import Spec
 from gyroreq.inputs.units import convert, from_si
 from gyroreq.terms import TERM_IDS
@@ -93,14 +99,68 @@ def _published(term_id: str, raw: Any, dotted: str, spec: Spec) -> PublishedValu
     return PublishedValue(term_id, text, converted.unit, converted.value_si, tolerance, upper)
 
 
+SPEC_FIELDS: dict[str, str] = {
+    "latitude": "site.latitude", "gravity": "site.gravity", "earth_rate": "site",
+    "alignment_time": "alignment.time", "max_tilt": "alignment.max_tilt",
+    "heading": "alignment.heading", "configuration": "alignment.configuration",
+    "procedure": "alignment.positions", "form": "model.form", "axes": "model.axes",
+    "in_run_weight": "model.in_run_weight", "quantization": "model.quantization",
+    "algorithm": "alignment.algorithm", "in_run": "model.in_run",
+    "statistic": "requirement.statistic", "sigma": "requirement.sigma", "sensors": "sensors",
+}
+"""The spec field of each input of :class:`~gyroreq.inputs.spec.BudgetInputs` (of its operating
+point and model options), as a reader looks for it."""
+
+
+def changed_inputs(spec: Spec) -> list[str]:
+    """The spec fields where the inputs ``spec``'s budget is computed from differ from those its
+    source states (:attr:`~gyroreq.inputs.spec.Spec.as_written`); empty when they are the same.
+
+    Without the inputs as written (the ``--set`` what-ifs made the source a valid spec), the
+    fields the what-ifs set.
+    """
+    written = spec.as_written
+    if written is None:
+        return sorted({parse_override(text).field for text in spec.overrides})
+    now = spec.budget_inputs()
+    out: list[str] = []
+    for name, _, _ in _differences(written, now):
+        field = SPEC_FIELDS.get(name, name)
+        if field not in out:
+            out.append(field)
+    return out
+
+
+def _differences(a: Any, b: Any) -> list[tuple[str, Any, Any]]:
+    """(field name, a's, b's) of every field that differs, descending into the operating point
+    and the model options."""
+    out = []
+    for f in fields(a):
+        x, y = getattr(a, f.name), getattr(b, f.name)
+        if x == y:
+            continue
+        if f.name in ("op", "options"):
+            out += _differences(x, y)
+        else:
+            out.append((f.name, x, y))
+    return out
+
+
 def reference_columns(spec: Spec, azimuth_errors: dict[str, float]) -> dict[str, Any] | None:
     """Per-term published value, whether the model reproduces it, and a summary; None if absent.
 
-    ``azimuth_errors`` are the model's ΔA (rad) by term id.
+    ``azimuth_errors`` are the model's ΔA (rad) by term id. Where the budget's inputs differ
+    from those the spec states (:func:`changed_inputs`) nothing is compared: no term carries a
+    published value, ``compared`` and ``reproduced`` are 0 and ``not_compared`` lists the spec
+    fields that differ (null when compared).
     """
     ref = parse_reference(spec)
     if ref is None:
         return None
+    changed = changed_inputs(spec)
+    if changed:
+        return {"source": ref.source, "terms": {}, "reproduced": 0, "compared": 0,
+                "not_compared": changed}
     arcmin = math.pi / (180 * 60)
     rows = {}
     for tid, pub in ref.azimuth_error.items():
@@ -110,4 +170,5 @@ def reference_columns(spec: Spec, azimuth_errors: dict[str, float]) -> dict[str,
                      "model_in_unit": from_si(model, "[angle]", pub.unit),
                      "reproduced": pub.reproduced_by(model)}
     return {"source": ref.source, "terms": rows,
-            "reproduced": sum(r["reproduced"] for r in rows.values()), "compared": len(rows)}
+            "reproduced": sum(r["reproduced"] for r in rows.values()), "compared": len(rows),
+            "not_compared": None}

@@ -92,9 +92,10 @@ class Requirement:
 
     ``statistic`` names the reading it is judged on: ``sigma`` (each per-axis error an
     independent zero-mean variable at its 1σ: RSS over axes, quantisation at its 1σ,
-    totals RSS) or ``bound`` (worst signs: Σ|·| over axes, one pulse, totals a linear
-    sum). ``confidence`` (a two-sided probability, e.g. 0.95) replaces ``sigma`` by the
-    Gaussian factor z with P(|ΔA| ≤ z·σ) = confidence. ``guard_band`` (a fraction) turns
+    totals RSS) or ``bound`` (systematic errors at worst signs, Σ|·| over axes; one pulse;
+    noise terms at their RSS over axes as in the σ reading; totals a linear sum).
+    ``confidence`` (a two-sided probability, e.g. 0.95) replaces ``sigma`` by the Gaussian
+    factor z with P(|ΔA| ≤ z·σ) = confidence. ``guard_band`` (a fraction) turns
     the probability of meeting into an accept/reject rule; ``margin`` is in ``allocation``.
     """
 
@@ -115,6 +116,20 @@ class Requirement:
         if self.sec_latitude and self.base_azimuth is not None:
             return self.base_azimuth / math.cos(latitude)
         return self.azimuth
+
+
+@dataclass(frozen=True)
+class BudgetInputs:
+    """What every term's ΔA depends on: the operating point, the model options, the reading
+    and statistical level the requirement judges at, and the given sensor values (term id, SI
+    value at its own level, that level). Figures worked out for one set of inputs (a spec's
+    published values) hold for another only where they are equal."""
+
+    op: OperatingPoint
+    options: ModelOptions
+    statistic: str
+    sigma: float
+    sensors: tuple[tuple[str, float, Sigma], ...]
 
 
 @dataclass(frozen=True)
@@ -142,6 +157,10 @@ class Spec:
     technology: dict[str, str] = field(default_factory=dict)
     """The sensors' technology, ``{gyro: RLG, accel: quartz}`` (either may be absent): the
     reports' group labels follow it."""
+    as_written: BudgetInputs | None = field(default=None, repr=False, compare=False)
+    """The budget's inputs as the spec's source states them, before ``--set`` what-ifs and
+    ``--sensors`` (None where the source alone is not a valid spec, or for a Spec built
+    otherwise): :meth:`budget_inputs` differs from it where the run changed them."""
 
     @property
     def sigma(self) -> float:
@@ -156,6 +175,14 @@ class Spec:
     def given_mask(self) -> np.ndarray:
         """Which terms the spec gives (bool array, TERMS order)."""
         return np.array([t.id in self.sensors for t in TERMS], dtype=bool)
+
+    def budget_inputs(self) -> BudgetInputs:
+        """The inputs this spec's budget is computed from (:class:`BudgetInputs`)."""
+        req = self.requirement
+        return BudgetInputs(op=self.op, options=self.options,
+                            statistic=req.statistic if req else "sigma", sigma=self.sigma,
+                            sensors=tuple((tid, g.value_si, g.sigma)
+                                          for tid, g in sorted(self.sensors.items())))
 
     @property
     def active_term_ids(self) -> tuple[str, ...]:
@@ -179,8 +206,9 @@ def load_spec(path_or_mapping: str | os.PathLike[str] | Mapping[str, Any] | Spec
     """
     if isinstance(path_or_mapping, Spec) and not overrides:
         return path_or_mapping
-    if isinstance(path_or_mapping, Spec):
-        path_or_mapping = path_or_mapping.raw
+    if isinstance(path_or_mapping, Spec):  # what-ifs on a spec: as written stays its source's
+        return replace(load_spec(path_or_mapping.raw, file=file, overrides=overrides),
+                       as_written=path_or_mapping.as_written)
     raw, lines, file = load_source(path_or_mapping, file=file, what="spec")
     refuse_other_document(raw, file, expected="spec")
     return spec_from_source(raw, lines, file, overrides)
@@ -210,12 +238,13 @@ def spec_from_source(raw: dict[str, Any], lines: dict[str, int], file: str | Non
     from gyroreq.inputs.overrides import apply_overrides, parse_override
 
     parsed = [parse_override(text) for text in overrides]
+    written = raw
     raw = apply_overrides(raw, parsed)
     changed = {o.field: o for o in parsed}
     lines = {k: v for k, v in lines.items()
              if not any(k == f or k.startswith(f + ".") or k.startswith(f + "[") for f in changed)}
     try:
-        return replace(spec_from_source(raw, lines, file), overrides=tuple(overrides))
+        spec = spec_from_source(raw, lines, file)
     except InputError as err:
         for name, o in changed.items():
             if err.field is not None and (err.field == name or err.field.startswith(name + ".")
@@ -223,6 +252,11 @@ def spec_from_source(raw: dict[str, Any], lines: dict[str, int], file: str | Non
                 raise InputError(f"{err.field}: {err.message}" if err.field != name
                                  else err.message, field=o.option) from None
         raise
+    try:
+        as_written = spec_from_source(written, {}, file).as_written
+    except InputError:  # the --set made the source a valid spec: no inputs as written
+        as_written = None
+    return replace(spec, overrides=tuple(overrides), as_written=as_written)
 
 
 @dataclass
@@ -453,12 +487,13 @@ def _build(raw: dict[str, Any], ctx: ErrorContext) -> Spec:
         sensors = _sensors(raw.get("sensors", {}), req_sigma, ctx)
     except InputError as err:
         raise ctx.locate(err) if err.file is None else err from None
-    return Spec(file=ctx.file, name=raw["name"], notes=raw.get("notes"), op=op,
+    spec = Spec(file=ctx.file, name=raw["name"], notes=raw.get("notes"), op=op,
                 options=options, requirement=requirement, sensors=sensors,
                 gravity_source=gravity_source, raw=raw, lines=ctx.lines,
                 warnings=ctx.warnings, latitude_range=latitude_range,
                 gravity_given="gravity" in raw["site"],
                 technology=dict(raw.get("technology") or {}))
+    return replace(spec, as_written=spec.budget_inputs())
 
 
 def _quantity(value: object, dotted: str) -> Converted:

@@ -411,6 +411,10 @@ def _report_schema() -> Schema:
             "source": _string("where the published values come from", null=True),
             "reproduced": _integer("rows the model reproduces", minimum=0),
             "compared": _integer("rows compared", minimum=0),
+            "not_compared": _or_null(_strings(), "the spec fields in which this run's inputs "
+                                     "differ from those the spec states (--set, --sensors): "
+                                     "nothing is compared, no term carries a published value "
+                                     "(null: compared)"),
         }, description="the spec's published values (its reference section)"),
         "latitude_range": _object({
             "low_deg": _number("the range's low end (deg)"),
