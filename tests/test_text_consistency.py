@@ -336,6 +336,13 @@ def test_published_rows_are_compared_only_for_the_spec_as_written(mode, user_spe
     the Cyclone-4 sensors: at another latitude (or time, model, sensors) the report says the
     comparison does not apply instead of "reproduces 2 of 10 rows"."""
     document = document_of(mode, user_specs)
+    for label, _, text in outputs(document):
+        lang = label.rsplit("/", 1)[1]
+        found = summary_pattern(lang).search(text)
+        if label.startswith("tex-fragment"):  # the budget table alone
+            assert found is None
+        else:
+            assert (found is not None) == mode.as_written, (label, found)
     reference = document["reference"]
     published = [t["id"] for t in document["terms"] if t.get("published")]
     if mode.as_written:
@@ -345,13 +352,6 @@ def test_published_rows_are_compared_only_for_the_spec_as_written(mode, user_spe
         assert reference["compared"] == 0 and reference["reproduced"] == 0
         assert reference["not_compared"], reference
         assert published == []
-    for label, _, text in outputs(document):
-        lang = label.rsplit("/", 1)[1]
-        found = summary_pattern(lang).search(text)
-        if label.startswith("tex-fragment"):  # the budget table alone
-            assert found is None
-        else:
-            assert (found is not None) == mode.as_written, (label, found)
 
 
 @pytest.mark.parametrize(("lang", "prose", "columns", "marks"), [
