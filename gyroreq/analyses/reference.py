@@ -122,27 +122,22 @@ def changed_inputs(spec: Spec) -> list[str]:
     written = spec.as_written
     if written is None:
         return sorted({parse_override(text).field for text in spec.overrides})
-    now = spec.budget_inputs()
     out: list[str] = []
-    for name, _, _ in _differences(written, now):
+    for name in _differences(written, spec.budget_inputs()):
         field = SPEC_FIELDS.get(name, name)
         if field not in out:
             out.append(field)
     return out
 
 
-def _differences(a: Any, b: Any) -> list[tuple[str, Any, Any]]:
-    """(field name, a's, b's) of every field that differs, descending into the operating point
-    and the model options."""
+def _differences(a: Any, b: Any) -> list[str]:
+    """The name of every field of dataclasses ``a`` and ``b`` that differs, descending into the
+    operating point and the model options."""
     out = []
     for f in fields(a):
         x, y = getattr(a, f.name), getattr(b, f.name)
-        if x == y:
-            continue
-        if f.name in ("op", "options"):
-            out += _differences(x, y)
-        else:
-            out.append((f.name, x, y))
+        if x != y:
+            out += _differences(x, y) if f.name in ("op", "options") else [f.name]
     return out
 
 
