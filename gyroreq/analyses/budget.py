@@ -22,7 +22,7 @@ from gyroreq.solve.sensitivities import spec_sensitivities
 from gyroreq.terms import TERMS
 
 if TYPE_CHECKING:
-    from gyroreq.inputs.spec import Requirement, Spec
+    from gyroreq.inputs.spec import Requirement, SensorSource, Spec
 
 @dataclass(frozen=True)
 class TermResult:
@@ -42,6 +42,10 @@ class TermResult:
     share: float
     sigma_error: float = 0.0  # rad, the sigma reading (RSS over axes, pulse at 1σ)
     bound_error: float = 0.0  # rad, the bound reading (Σ|·| over axes, one pulse)
+    source: str | None = None
+    """The datasheet the value comes from, as named; None: the spec's (or not given)."""
+    line: int | None = None
+    """The line of the value in its file (the spec, or ``source``)."""
 
 
 @dataclass(frozen=True)
@@ -67,6 +71,23 @@ class BudgetResult:
     """Model options that override the judged reading's rules (``model.axes: worst`` …)."""
     technology: dict[str, str] = field(default_factory=dict)
     """The spec's ``technology`` ({gyro, accel}), for the report's group labels."""
+    datasheets: tuple[SensorSource, ...] = ()
+    """The datasheets merged into the spec's values (``report --sensors``, ``--gyro``,
+    ``--accel``)."""
+
+    @property
+    def not_covered(self) -> list[str]:
+        """The terms the verdict does not cover (docs/model.md, "What a verdict covers"): with
+        datasheets, every term of the budget that neither a datasheet nor the spec gives a value
+        (counted as zero, it is not assessed); without, none (the spec states the sensors)."""
+        if not self.datasheets:
+            return []
+        return [t.id for t in self.terms if not t.given]
+
+    @property
+    def partial(self) -> bool:
+        """Whether the verdict covers fewer terms than the budget counts."""
+        return bool(self.not_covered)
 
     @property
     def statistic(self) -> str:
@@ -121,14 +142,34 @@ class BudgetResult:
 
     @property
     def verdict(self) -> str | None:
-        """``met``, ``not_met``, ``impossible`` or ``not_assessed`` (None without a requirement)."""
+        """``met``, ``not_met``, their ``(partial)`` forms (:attr:`not_covered`), ``impossible``
+        or ``not_assessed`` (None without a requirement)."""
         if self.requirement is None:
             return None
-        if self.impossible:
-            return "impossible"
-        if not self.assessed:
+        if not self.assessed and not self.impossible:
             return "not_assessed"
-        return "met" if self.met else "not_met"
+        return verdict_word(bool(self.met), impossible=self.impossible, partial=self.partial)
+
+    @property
+    def passed(self) -> bool | None:
+        """Whether the requirement is met on every term of the budget: not when met on fewer
+        (``met (partial)``); None without a requirement. What a gate (the exit code) reads."""
+        if self.requirement is None:
+            return None
+        return bool(self.met) and not self.partial
+
+
+PARTIAL = " (partial)"
+"""What qualifies a verdict over fewer terms than the budget counts."""
+
+
+def verdict_word(met: bool, *, impossible: bool = False, partial: bool = False) -> str:
+    """A verdict in the documents' words: ``impossible``; else ``met`` or ``not_met``, with
+    :data:`PARTIAL` when the verdict does not cover every term (docs/model.md, "What a verdict
+    covers"). The one wording of ``report`` and ``compare``."""
+    if impossible:
+        return "impossible"
+    return ("met" if met else "not_met") + (PARTIAL if partial else "")
 
 
 def compute_budget(spec: Spec) -> BudgetResult:
@@ -153,7 +194,9 @@ def compute_budget(spec: Spec) -> BudgetResult:
             sigma_given=None if given is None else given.sigma,
             value_si=float(values[i]), sensitivity_si=float(sens[i]),
             azimuth_error=float(errors[i]), share=float(shares[i]),
-            sigma_error=float(sigma_errors[i]), bound_error=float(bound_errors[i])))
+            sigma_error=float(sigma_errors[i]), bound_error=float(bound_errors[i]),
+            source=None if given is None else given.source,
+            line=None if given is None else given.line))
     checked = validity.check(spec.op, spec.options, values)
     return BudgetResult(name=spec.name, notes=spec.notes, file=spec.file, op=spec.op,
                         options=spec.options, gravity_source=spec.gravity_source,
@@ -162,7 +205,7 @@ def compute_budget(spec: Spec) -> BudgetResult:
                         warnings=list(spec.warnings), validity=checked,
                         sigma_rss=float(combine_rss(sigma_errors)),
                         bound_sum=float(combine_sum(bound_errors)), overrides=overrides(spec),
-                        technology=dict(spec.technology),
+                        technology=dict(spec.technology), datasheets=spec.datasheets,
                         validity_reason=validity_reason(checked, spec.op,
                                                         {tid: spec.sensors[tid] for tid in spec.sensors}))
 

@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from gyroreq.analyses.budget import reading_options, validity_reason
+from gyroreq.analyses.budget import reading_options, validity_reason, verdict_word
 from gyroreq.analyses.confidence import probability_within
 from gyroreq.analyses.executor import Executor, LocalExecutor
 from gyroreq.errors import InfeasibleError, InputError
@@ -86,16 +86,63 @@ def pair(gyro: Datasheet, accel: Datasheet, name: str | None = None, *,
          field_gyro: str = "--gyro", field_accel: str = "--accel",
          line: int | None = None) -> Candidate:
     """The gyros of ``gyro`` with the accelerometers of ``accel``."""
-    if "gyro" not in gyro.groups:
-        raise InputError(f"{gyro.name} is an {gyro.kind} datasheet: it has no gyros",
-                         file=gyro.file, field=field_gyro)
-    if "accel" not in accel.groups:
-        raise InputError(f"{accel.name} is a {accel.kind} datasheet: it has no accelerometers",
-                         file=accel.file, field=field_accel)
+    supplies(gyro, "gyro", field_gyro)
+    supplies(accel, "accel", field_accel)
     if gyro is accel:
         return single(gyro, name, line)
     return Candidate(name=name or f"{gyro.name} gyros + {accel.name} accelerometers",
                      gyro=gyro, accel=accel, line=line)
+
+
+def supplies(sheet: Datasheet, group: str, field: str) -> None:
+    """A datasheet given for a sensor group (``--gyro``, ``--accel``) that has no sensors of
+    that group is an input error naming the option."""
+    if group not in sheet.groups:
+        what = "gyros" if group == "gyro" else "accelerometers"
+        article = "an" if sheet.kind[0] in "aeiou" else "a"
+        raise InputError(f"{sheet.name} is {article} {sheet.kind} datasheet: it has no {what}",
+                         file=sheet.file, field=field)
+
+
+def sensor_candidate(sensors: str | None = None, gyro: str | None = None,
+                     accel: str | None = None) -> Candidate | None:
+    """The unit of ``report --sensors SHEET`` (one datasheet supplying every group it covers)
+    or ``--gyro G`` / ``--accel A`` (either or both: the gyros of one sheet, the
+    accelerometers of another); None when none is given. Each is one file or ``catalogue:NAME``
+    (:func:`named_datasheet`); ``--sensors`` with ``--gyro``/``--accel`` is an input error."""
+    if sensors is not None and (gyro is not None or accel is not None):
+        raise InputError("give either --sensors (one datasheet for every sensor) or --gyro "
+                         "and/or --accel (one per sensor group), not both", field="--sensors")
+    if sensors is not None:
+        return single(named_datasheet(sensors, "--sensors"))
+    g = None if gyro is None else named_datasheet(gyro, "--gyro")
+    a = None if accel is None else named_datasheet(accel, "--accel")
+    if g is not None and a is not None:
+        return pair(g, a)
+    if g is not None:
+        supplies(g, "gyro", "--gyro")
+    if a is not None:
+        supplies(a, "accel", "--accel")
+    if g is None and a is None:
+        return None
+    return Candidate(name=" + ".join(s.name for s in (g, a) if s is not None), gyro=g, accel=a)
+
+
+def named_datasheet(name: str, field: str) -> Datasheet:
+    """The one datasheet a command-line option ``field`` names (a path or ``catalogue:NAME``),
+    its messages naming it as given. No match, several, a directory or a missing file is an
+    input error naming the file and the option."""
+    where: dict[str, Any] = {"file": name, "line": None, "field": field}
+    if is_catalogue(name) and not expand_paths(name):
+        raise InputError("no bundled datasheet of that name; expected one that `gyroreq "
+                         "example` lists", **where)
+    path = name if name == "-" else _one(name, Path(), where)  # "-": standard input
+    try:
+        return load_datasheet(path, file=name if is_catalogue(name) else None)
+    except InputError as err:
+        if err.line is None and err.field is None:  # the file itself: name the option too
+            raise InputError(err.message, file=err.file, field=field) from None
+        raise
 
 
 def expand_paths(pattern: str, *, base: Path | None = None) -> list[Path]:
@@ -375,6 +422,12 @@ class CandidateResult:
     def met_in(self, k: int) -> bool:
         """Met on the assessed terms in scenario ``k`` (never when gyrocompassing is impossible)."""
         return not self.impossible and bool(self.totals[k] <= self.target * (1 + 1e-12))
+
+    @property
+    def verdict(self) -> str:
+        """``met``/``not_met``, ``(partial)`` when some term is not stated, or ``impossible``
+        (:func:`~gyroreq.analyses.budget.verdict_word`, the wording of ``report``)."""
+        return verdict_word(self.met, impossible=self.impossible, partial=bool(self.missing_terms))
 
     @property
     def margin(self) -> float:

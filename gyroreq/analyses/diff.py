@@ -17,9 +17,10 @@ from typing import Any
 from gyroreq.errors import InputError
 from gyroreq.inputfiles import record as record_input
 
-VERDICT_ORDER: dict[str | None, int] = {"met": 0, None: 1, "not_assessed": 1, "not_met": 2,
-                                        "impossible": 3}
-"""Rank of each verdict (higher is worse); ``None``: no requirement."""
+VERDICT_ORDER: dict[str | None, int] = {"met": 0, None: 1, "not_assessed": 1, "met (partial)": 1,
+                                        "not_met": 2, "not_met (partial)": 2, "impossible": 3}
+"""Rank of each verdict (higher is worse); ``None``: no requirement; a partial ``met`` (some
+term not covered) ranks below ``met``."""
 
 OPERATING_POINT_FIELDS = ("latitude_deg", "alignment_time_s", "max_tilt_deg", "heading",
                           "configuration", "model", "algorithm", "axes", "in_run",

@@ -21,8 +21,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("report", help="error budget and balanced tolerances, Table 1 layout",
                        description="Per-term azimuth error, RSS and sum totals, verdict; with a "
                                    "requirement, the balanced tolerance of every term, its "
-                                   "ratio to the spec value and the single-term tolerance "
-                                   "(exit 3 if the requirement is infeasible).")
+                                   "ratio to the spec value and the single-term tolerance. "
+                                   "Exit 0 if the requirement is met (or none is given), 1 if "
+                                   "not, or if met only on the terms that have a value (met "
+                                   "(partial): datasheets and the spec leave some term without "
+                                   "one), 3 if the requirement is infeasible.")
     p.add_argument("spec", metavar="SPEC", help="YAML spec file (- for standard input)")
     p.add_argument("--solve-for", choices=SOLVE_FOR, default=None,
                    help="alignment.time: also find the shortest alignment time at which the "
@@ -31,7 +34,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         "with the shortest readiness time, turns counted")
     p.add_argument("--sensors", metavar="DATASHEET", default=None,
                    help="take the sensor values from a datasheet (a file or catalogue:NAME; one "
-                        "unit's full report against the spec's requirement and operating point)")
+                        "unit's full report against the spec's requirement and operating point): "
+                        "each term it states replaces the spec's, the spec's values stay for "
+                        "the others, and every row says where its value came from")
+    p.add_argument("--gyro", metavar="GYRO.yaml", default=None,
+                   help="the same with the gyro terms of this datasheet only (with or without "
+                        "--accel; not with --sensors)")
+    p.add_argument("--accel", metavar="ACCEL.yaml", default=None,
+                   help="the same with the accelerometer terms of this datasheet only")
     add_report_arguments(p, FORMATS, run)
 
 
@@ -40,19 +50,13 @@ def run(args: argparse.Namespace) -> int:
 
     fmt = output_format(args, FORMATS)
     spec = load_spec_and_warn(args.spec, args.overrides)
-    if args.sensors is not None:
-        from gyroreq.errors import InputError
-        from gyroreq.inputs.catalogue import catalogue_paths, is_catalogue
-        from gyroreq.inputs.datasheet import load_datasheet, spec_with_datasheet
+    if args.sensors is not None or args.gyro is not None or args.accel is not None:
+        from gyroreq.analyses.compare import sensor_candidate
+        from gyroreq.inputs.datasheet import spec_with_datasheets
 
-        sheet = args.sensors
-        if is_catalogue(sheet):
-            found = catalogue_paths(sheet)
-            if len(found) != 1:
-                raise InputError(f"expected one bundled datasheet for {sheet!r}, found "
-                                 f"{len(found)} (see gyroreq example)", field="--sensors")
-            sheet = str(found[0])
-        spec = spec_with_datasheet(spec, load_datasheet(sheet))
+        unit = sensor_candidate(args.sensors, args.gyro, args.accel)
+        if unit is not None:
+            spec = spec_with_datasheets(spec, gyro=unit.gyro, accel=unit.accel)
     if fmt in ("reqs", "reqif") and spec.requirement is None:
         from gyroreq.errors import InputError
 
@@ -77,4 +81,5 @@ def run(args: argparse.Namespace) -> int:
         return ALLOCATION_FAILED
     if report.budget.impossible:
         return 1  # gyrocompassing impossible: a failure whether or not a requirement is given
-    return 0 if report.met in (True, None) else 1
+    # met (partial) is not a pass: the verdict does not cover every term (docs/model.md)
+    return 0 if report.budget.passed in (True, None) else 1

@@ -409,25 +409,78 @@ def density_cross_check(arw: DatasheetValue | None, other: list[OtherValue],
 
 
 def spec_with_datasheet(spec: Spec, sheet: Datasheet) -> Spec:
-    """``spec`` with its sensor values replaced by one unit's datasheet (``report --sensors``).
+    """``spec`` with one unit's datasheet merged in (``report --sensors``): the sheet supplies
+    every group it covers (:func:`spec_with_datasheets`)."""
+    return spec_with_datasheets(spec, gyro=sheet if "gyro" in sheet.groups else None,
+                                accel=sheet if "accel" in sheet.groups else None)
 
-    Each published term enters at the datasheet's statistical level (its ``sigma`` or what
-    ``sigma_map`` maps it to) after its convention's factor, converted to the requirement's
-    level like any spec value; terms the sheet does not state are not given.
+
+def spec_with_datasheets(spec: Spec, *, gyro: Datasheet | None = None,
+                         accel: Datasheet | None = None, name: str | None = None) -> Spec:
+    """``spec`` with the gyro terms of ``gyro`` and the accelerometer terms of ``accel`` in place
+    of its own, term by term (``report --sensors``, ``--gyro``, ``--accel``).
+
+    A term a sheet states replaces the spec's value (or fills in one the spec leaves out); a
+    term it does not state keeps the spec's value. Each published term enters at the sheet's
+    statistical level (its ``sigma``, ``statistic`` or what ``sigma_map`` maps it to) after its
+    convention's factor, converted to the requirement's level like any spec value, and records
+    the sheet it came from (:attr:`~gyroreq.inputs.spec.GivenValue.source`). A term neither
+    gives stays absent: with datasheets, it is not covered by the verdict (docs/model.md, "What
+    a verdict covers"). ``name`` names the unit (default: the sheet's vendor and model).
     """
     from dataclasses import replace
 
-    from gyroreq.inputs.spec import GivenValue
+    from gyroreq.inputs.spec import GivenValue, SensorSource
 
+    by_group: dict[str, Datasheet] = {g: s for g, s in (("gyro", gyro), ("accel", accel))
+                                      if s is not None}
+    if not by_group:
+        return spec
     level = spec.sigma
-    sensors = {tid: GivenValue(term_id=tid, value=v.value, unit=v.unit, sigma=v.level,
-                               value_si=v.term_si, value_si_req=v.at_level(level), line=v.line)
-               for tid, v in sheet.values.items()}
-    name = f"{sheet.name} against {spec.name}"
-    notes = (f"Sensor values from the datasheet {sheet.file or sheet.name}"
-             f"{' (' + sheet.source.title + ')' if getattr(sheet.source, 'title', None) else ''}.")
-    return replace(spec, sensors=sensors, name=name, notes=notes,
-                   technology=datasheet_technology(sheet))
+    sensors = dict(spec.sensors)
+    supplied: dict[str, list[str]] = {}
+    for term in TERMS:
+        sheet = by_group.get(term.group)
+        v = None if sheet is None else sheet.values.get(term.id)
+        if sheet is None or v is None:
+            continue
+        sensors[term.id] = GivenValue(term_id=term.id, value=v.value, unit=v.unit, sigma=v.level,
+                                      value_si=v.term_si, value_si_req=v.at_level(level),
+                                      line=v.line, source=sheet.file or sheet.name)
+        supplied.setdefault(term.group, []).append(term.id)
+    groups_of: dict[str, list[str]] = {}  # by file: an IMU supplying both groups is one source
+    for group, sheet in by_group.items():
+        groups_of.setdefault(sheet.file or sheet.name, []).append(group)
+    sheets = list({(s.file or s.name): s for s in by_group.values()}.values())
+    sources = tuple(SensorSource(file=s.file or s.name, name=s.name,
+                                 groups=tuple(groups_of[s.file or s.name])) for s in sheets)
+    unit = name or " + ".join(s.name for s in sheets)
+    notes = " ".join(f"Sensor values from the datasheet {s.file or s.name}"
+                     f"{' (' + s.source.title + ')' if getattr(s.source, 'title', None) else ''}."
+                     for s in sheets)
+    return replace(spec, sensors=sensors, name=f"{unit} against {spec.name}", notes=notes,
+                   technology=_merged_technology(spec, by_group, supplied),
+                   datasheets=spec.datasheets + sources)
+
+
+def _merged_technology(spec: Spec, by_group: Mapping[str, Datasheet],
+                       supplied: Mapping[str, list[str]]) -> dict[str, str]:
+    """Per group, the technology its values come from: the sheet's where the sheet supplies
+    every given value of the group, the spec's where it supplies none, and where both do only
+    a technology the two state alike (a label must not claim one for the other's values)."""
+    out: dict[str, str] = {}
+    for group in ("gyro", "accel"):
+        sheet = by_group.get(group)
+        own = spec.technology.get(group)
+        theirs = None if sheet is None else datasheet_technology(sheet).get(group)
+        from_sheet = set(supplied.get(group, ()))
+        from_spec = {tid for tid in spec.sensors
+                     if tid.split(".", 1)[0] == group and tid not in from_sheet}
+        tech = theirs if from_sheet and not from_spec else own if not from_sheet else \
+            (own if own == theirs else None)
+        if tech:
+            out[group] = tech
+    return out
 
 
 def datasheet_technology(sheet: Datasheet) -> dict[str, str]:

@@ -84,6 +84,22 @@ class GivenValue:
     value_si: float
     value_si_req: float
     line: int | None = None
+    source: str | None = None
+    """The datasheet the value comes from, as named (a path or ``catalogue:NAME``; ``line`` is
+    then a line of that file); None: the spec itself."""
+
+
+@dataclass(frozen=True)
+class SensorSource:
+    """A datasheet whose values replace the spec's, term by term (``report --sensors``,
+    ``--gyro``, ``--accel``)."""
+
+    file: str
+    """As named: a path or ``catalogue:NAME``."""
+    name: str
+    """Vendor and model."""
+    groups: tuple[str, ...]
+    """The sensor groups it supplies (``gyro``, ``accel``)."""
 
 
 @dataclass(frozen=True)
@@ -142,6 +158,10 @@ class Spec:
     technology: dict[str, str] = field(default_factory=dict)
     """The sensors' technology, ``{gyro: RLG, accel: quartz}`` (either may be absent): the
     reports' group labels follow it."""
+    datasheets: tuple[SensorSource, ...] = ()
+    """The datasheets merged into ``sensors`` (:func:`gyroreq.inputs.datasheet.spec_with_datasheets`);
+    with any, a term no value is given for is not covered by the verdict (docs/model.md, "What a
+    verdict covers")."""
 
     @property
     def sigma(self) -> float:

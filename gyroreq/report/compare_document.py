@@ -104,8 +104,7 @@ def _candidate(c: CandidateResult, rank: int, result: CompareResult) -> dict[str
         "total_sum_arcmin": None if c.impossible else azimuth_arcmin(c.sum[c.binding]),
         "total_arcmin": None if c.impossible else azimuth_arcmin(c.total),
         "met": c.met,
-        "verdict": "impossible" if c.impossible else (
-            ("met" if c.met else "not_met") + (" (partial)" if c.missing_terms else "")),
+        "verdict": c.verdict,
         "probability_of_meeting": c.probability_of_meeting,
         "unstated_fill_in_arcmin": None if c.fill_in is None else
         {tid: v / ARCMIN for tid, v in c.fill_in.items()},

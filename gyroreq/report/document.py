@@ -18,7 +18,7 @@ from gyroreq.report.unit_text import display
 from gyroreq.terms import TERM_BY_ID
 
 if TYPE_CHECKING:
-    from gyroreq.analyses.budget import BudgetResult
+    from gyroreq.analyses.budget import BudgetResult, TermResult
     from gyroreq.model import ModelOptions, OperatingPoint
     from gyroreq.model.procedure import Procedure
 
@@ -158,6 +158,7 @@ def budget_document(result: BudgetResult) -> dict[str, Any]:
             "share": None if impossible else t.share,
             "sigma_arcmin": None if impossible or term_impossible else azimuth_arcmin(t.sigma_error),
             "bound_arcmin": None if impossible or term_impossible else azimuth_arcmin(t.bound_error),
+            "source": value_source(t, result.file),
         })
         if not t.given:
             remarks.append(ENGLISH("s_not_given", id=t.id))
@@ -182,6 +183,8 @@ def budget_document(result: BudgetResult) -> dict[str, Any]:
                 "threshold_arcmin": (1.0 - req.guard_band) * req.azimuth / ARCMIN},
             "margin_arcmin": None if result.verdict in ("impossible", "not_assessed")
             or azimuth_arcmin(result.total) is None else (req.azimuth - result.total) / ARCMIN,
+            "headline": partial_headline(result) if result.partial
+            and result.verdict not in ("impossible", "not_assessed") else None,
         }
     return {
         "kind": "report",
@@ -203,9 +206,41 @@ def budget_document(result: BudgetResult) -> dict[str, Any]:
                   "bound_sum_arcmin": None if impossible else azimuth_arcmin(result.bound_sum)},
         "validity": validity_document(result),
         "requirement": requirement,
+        "datasheets": [{"file": d.file, "name": d.name, "groups": list(d.groups),
+                        "terms": [t.id for t in result.terms if t.source == d.file],
+                        "mark": source_mark(k)} for k, d in enumerate(result.datasheets)],
+        "coverage": {"assessed": "partial" if result.partial else "complete",
+                     "not_covered": result.not_covered},
         "remarks": remarks,
         "warnings": list(result.warnings),
     }
+
+
+SOURCE_MARKS = ("†", "‡", "§", "¶")
+"""The marks of the tables' values that come from a datasheet, one per datasheet (a report has
+at most a gyro and an accelerometer sheet); unmarked values are the spec's."""
+
+
+def source_mark(k: int) -> str:
+    """The mark of the ``k``-th datasheet (0-based) in the tables."""
+    return SOURCE_MARKS[k] if k < len(SOURCE_MARKS) else f"[{k + 1}]"
+
+
+def value_source(term: TermResult, spec_file: str | None) -> dict[str, Any]:
+    """Where a term's value comes from: ``{from: spec | datasheet | not_given, file, line}``
+    (the spec's file, or the datasheet as named; the value's line in that file)."""
+    if not term.given:
+        return {"from": "not_given", "file": None, "line": None}
+    if term.source is not None:
+        return {"from": "datasheet", "file": term.source, "line": term.line}
+    return {"from": "spec", "file": spec_file, "line": term.line}
+
+
+def partial_headline(result: BudgetResult) -> str:
+    """The sentence that says a verdict covers fewer terms, and which it leaves out."""
+    missing = result.not_covered
+    return ENGLISH("s_partial_headline", num=len(missing), num2=len(result.terms),
+                   ids=", ".join(missing))
 
 
 def technology_document(technology: Mapping[str, str] | None) -> dict[str, str | None]:

@@ -45,8 +45,10 @@ DIFF_FIELDS: tuple[str, ...] = ("latitude_deg", "alignment_time_s", "max_tilt_de
 """The operating-point fields ``gyroreq diff`` compares
 (:data:`gyroreq.analyses.diff.OPERATING_POINT_FIELDS` and ``procedure``)."""
 
-VERDICTS: tuple[str, ...] = ("met", "not_met", "impossible", "not_assessed")
-"""``requirement.verdict`` of a report (:attr:`gyroreq.analyses.budget.BudgetResult.verdict`)."""
+VERDICTS: tuple[str, ...] = ("met", "not_met", "met (partial)", "not_met (partial)", "impossible",
+                             "not_assessed")
+"""``requirement.verdict`` of a report (:attr:`gyroreq.analyses.budget.BudgetResult.verdict`;
+``(partial)``: the verdict does not cover every term, docs/model.md "What a verdict covers")."""
 
 ALLOCATION_TERM_KEYS: tuple[str, ...] = (
     "tolerance", "tolerance_unit", "tolerance_unit_display", "tolerance_si", "contribution_arcmin", "ratio",
@@ -288,7 +290,8 @@ def _header(kind: str) -> dict[str, Schema]:
 
 def _report_term() -> Schema:
     return _extend("term_identity", {
-        "given": _boolean("whether the spec gives a value (a term not given counts as zero)"),
+        "given": _boolean("whether the spec or a datasheet gives a value (a term not given "
+                          "counts as zero)"),
         "value": _number("the value as given, in unit (null: not given)", null=True),
         "unit": _unit("value, as the spec writes it (null: not given)", null=True),
         "unit_display": _unit_display("value", null=True),
@@ -305,6 +308,14 @@ def _report_term() -> Schema:
         "share": _number("the term's share of the total variance (null: impossible)", null=True),
         "sigma_arcmin": _arcmin("ΔA of the σ reading", null=True),
         "bound_arcmin": _arcmin("ΔA of the bound reading (worst signs)", null=True),
+        "source": _object({
+            "from": _enum(["spec", "datasheet", "not_given"], "where the value comes from"),
+            "file": _string("the spec file, or the datasheet as named (a path or "
+                            "catalogue:NAME); null: not given, or a spec given as a mapping",
+                            null=True),
+            "line": _integer("the value's line in that file (null: unknown)", null=True,
+                             minimum=1),
+        }, description="where the term's value comes from"),
         "tolerance": _number("the balanced tolerance, in tolerance_unit (null: unbounded)",
                              null=True),
         "tolerance_unit": _unit("tolerance and single_term_tolerance"),
@@ -352,6 +363,9 @@ def _report_requirement() -> Schema:
         }), "the guard-banded accept/reject decision (null: not assessed or impossible)"),
         "margin_arcmin": _arcmin("requirement − judged total",
                                  null="impossible, not assessed or beyond 180°"),
+        "headline": _string("the sentence naming the terms a partial verdict does not cover "
+                            "(null: it covers every term, or the verdict is impossible or not "
+                            "assessed)", null=True),
     })
 
 
@@ -386,6 +400,21 @@ def _report_schema() -> Schema:
         }), "the first-order validity check"),
         "requirement": _or_null(_report_requirement(), "the requirement and its verdict (null: "
                                 "the spec states none)"),
+        "datasheets": _array(_object({
+            "file": _string("the datasheet as named (a path or catalogue:NAME)"),
+            "name": _string("its vendor and model"),
+            "groups": _array(_enum(["gyro", "accel"]), "the sensor groups it supplies"),
+            "terms": _array(_ref("term_id"), "the terms whose value it supplies"),
+            "mark": _string("the mark of its values in the tables"),
+        }), "the datasheets whose values replace the spec's, term by term (report --sensors, "
+            "--gyro, --accel; empty: the spec's values only)"),
+        "coverage": _object({
+            "assessed": _enum(["complete", "partial"], "partial: the verdict does not cover "
+                              "every term of the budget"),
+            "not_covered": _array(_ref("term_id"), "with datasheets, the terms neither a "
+                                  "datasheet nor the spec gives a value (counted as zero)"),
+        }, description="which terms the verdict covers (docs/model.md, \"What a verdict "
+                       "covers\")"),
         "remarks": _ref("remarks"),
         "warnings": _ref("warnings"),
         "provenance": _ref("provenance"),
