@@ -108,6 +108,7 @@ def visible_text(page: str, fmt: str) -> str:
     text = re.sub(r"\b[0-9a-f]{64}\b", " ", text)  # the spec's SHA-256
     text = re.sub(r"DOI \S+", "DOI", text)
     text = re.sub(r"\S*/?[\w.-]+\.(?:ya?ml|md|json|html|pdf)\b", " ", text)  # file names
+    text = re.sub(r"\bcatalogue:[\w.*-]+", " ", text)  # bundled datasheets, as named
     return text
 
 
