@@ -149,6 +149,8 @@ MODES["positions north-finder"] = ["report", "specs/north-finder.yaml", "--solve
                                    "alignment.positions"]
 MODES["positions cyclone4"] = ["report", "specs/cyclone4.yaml", "--solve-for", "alignment.positions"]
 MODES["datasheet"] = ["report", "specs/compare-45N.yaml", "--sensors", f"catalogue:{MEMS}"]
+MODES["datasheets merged"] = ["report", "specs/cyclone4.yaml", "--gyro", "catalogue:emcore-dsp-1760",
+                              "--accel", "catalogue:honeywell-hg9900"]
 MODES["noise study"] = ["simulate", "specs/cyclone4.yaml", "--runs", "20", "--noise-study",
                         "--noise-records", "4", "--no-progress"]
 
@@ -327,6 +329,11 @@ def test_the_datasheet_conventions_have_their_meaning_translated():
      "составлять не более 10,4″."),
     ("WGS-84 normal gravity (Somigliana, ellipsoid surface)",
      "нормальная сила тяжести WGS-84 (формула Сомильяны, на поверхности эллипсоида)"),
+    ("Partial: 2 of 11 terms have no value from a datasheet or the spec and count as zero, so "
+     "the verdict does not cover them: gyro.in_run_bias, accel.quantization.",
+     "Частичная оценка: для 2 из 11 погрешностей нет значения ни в техническом описании, ни в "
+     "ТЗ; они считаются равными нулю, и вывод их не охватывает: `gyro.in_run_bias`, "
+     "`accel.quantization`."),
     ("A user's own note.", "A user's own note."),  # not the program's: as written
 ])
 def test_sentences_are_translated_with_their_values(english, russian):

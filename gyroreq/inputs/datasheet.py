@@ -455,12 +455,21 @@ def spec_with_datasheets(spec: Spec, *, gyro: Datasheet | None = None,
     sources = tuple(SensorSource(file=s.file or s.name, name=s.name,
                                  groups=tuple(groups_of[s.file or s.name])) for s in sheets)
     unit = name or " + ".join(s.name for s in sheets)
-    notes = " ".join(f"Sensor values from the datasheet {s.file or s.name}"
-                     f"{' (' + s.source.title + ')' if getattr(s.source, 'title', None) else ''}."
-                     for s in sheets)
+    notes = _sheet_notes(by_group) if len(sheets) > 1 else (
+        f"Sensor values from the datasheet {sheets[0].file or sheets[0].name}"
+        f"{' (' + sheets[0].source.title + ')' if getattr(sheets[0].source, 'title', None) else ''}.")
     return replace(spec, sensors=sensors, name=f"{unit} against {spec.name}", notes=notes,
                    technology=_merged_technology(spec, by_group, supplied),
                    datasheets=spec.datasheets + sources)
+
+
+def _sheet_notes(by_group: Mapping[str, Datasheet]) -> str:
+    """The notes of a report whose gyros and accelerometers come from two datasheets."""
+    gyro, accel = by_group["gyro"], by_group["accel"]
+    return (f"Gyro values from the datasheet {gyro.file or gyro.name} "
+            f"({getattr(gyro.source, 'title', None) or gyro.name}); accelerometer values from the "
+            f"datasheet {accel.file or accel.name} "
+            f"({getattr(accel.source, 'title', None) or accel.name}).")
 
 
 def _merged_technology(spec: Spec, by_group: Mapping[str, Datasheet],
