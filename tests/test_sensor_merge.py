@@ -352,7 +352,18 @@ def test_bad_sheet_options_are_one_line_exit_2(tmp_path, capsys, args, fragments
     assert not out.exists()
 
 
-def test_a_gyro_sheet_given_for_its_accelerometers_names_the_option(tmp_path, capsys):
+def test_output_onto_a_sheet_is_refused(tmp_path, capsys):
+    """-o naming the --gyro file: one line, the sheet left as it was."""
+    sheet = tmp_path / "g.yaml"
+    sheet.write_text(GYRO_SHEET, encoding="utf-8")
+    assert main(["report", str(CYCLONE4), "--gyro", str(sheet), "-o", str(sheet)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err == (f"gyroreq: {sheet}: --output: is also the command's input (gyro); expected "
+                   "another file")
+    assert sheet.read_text(encoding="utf-8") == GYRO_SHEET
+
+
+def test_an_accelerometer_sheet_given_as_gyro_names_the_option(tmp_path, capsys):
     """An accelerometer-only sheet as --gyro."""
     sheet = tmp_path / "a.yaml"
     sheet.write_text(ACCEL_SHEET, encoding="utf-8")
