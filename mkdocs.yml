@@ -24,6 +24,7 @@ exclude_docs: |
 nav:
   - Home: index.md
   - The model: model.md
+  - Architecture: architecture.md
   - Spec format: spec-format.md
   - Datasheet format: datasheet-format.md
   - CLI reference: cli.md

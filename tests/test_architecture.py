@@ -129,3 +129,14 @@ REPORT_MODULES = sorted((PACKAGE / "report").glob("*.py"))
 @pytest.mark.parametrize("path", REPORT_MODULES, ids=[p.stem for p in REPORT_MODULES])
 def test_report_modules_do_not_call_the_model_budget_or_allocation(path):
     assert _report_calls(path) == []
+
+
+def test_the_architecture_page_states_these_rules():
+    """docs/architecture.md's layer table lists, per layer, exactly the layers ALLOWED here."""
+    page = (ROOT / "docs" / "architecture.md").read_text(encoding="utf-8")
+    rows = {}
+    for line in page.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 4 and cells[0] in ALLOWED:
+            rows[cells[0]] = {c.strip() for c in cells[3].split(",")}
+    assert rows == ALLOWED
