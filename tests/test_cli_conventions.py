@@ -112,7 +112,10 @@ def test_a_spec_from_stdin_gives_the_same_report(stdin, capsys):
     assert from_stdin["provenance"]["spec_sha256"] == hashlib.sha256(data).hexdigest()
     assert from_stdin["provenance"]["spec_sha256"] == from_file["provenance"]["spec_sha256"]
     for doc in (from_file, from_stdin):
-        doc.pop("file")
+        assert {t["source"]["file"] for t in doc["terms"] if t["source"]["from"] == "spec"} == {
+            doc.pop("file")}
+        for t in doc["terms"]:
+            t["source"].pop("file")
     assert from_stdin == from_file
 
 
