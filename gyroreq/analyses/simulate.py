@@ -1494,8 +1494,13 @@ class SpecSimulation:
 
     @cached_property
     def sigma_interval(self) -> confidence.Interval:
-        """σ (RMS about zero) of the simulated errors with its 95 % χ² interval (rad)."""
+        """σ (RMS about zero) of the simulated errors with its 95 % bootstrap-t interval (rad)."""
         return confidence.sigma_interval(self.errors)
+
+    @property
+    def sigma_interval_method(self) -> confidence.SigmaIntervalMethod:
+        """How the σ intervals of these runs are formed (:func:`confidence.sigma_interval_method`)."""
+        return confidence.sigma_interval_method(self.runs)
 
     @property
     def quantile_probability(self) -> float | None:
@@ -1533,7 +1538,9 @@ class SpecSimulation:
         req, interval = self.budget.requirement, self.judged_interval
         if self.verdict != "undecided" or req is None or interval is None:
             return None
-        return max(confidence.runs_to_decide(interval.estimate, req.azimuth) or 0, self.runs + 1)
+        kurtosis = confidence.kurtosis_about_zero(self.errors)
+        return max(confidence.runs_to_decide(interval.estimate, req.azimuth, kurtosis=kurtosis) or 0,
+                   self.runs + 1)
 
     @property
     def requirement_met(self) -> bool | None:
@@ -1542,7 +1549,7 @@ class SpecSimulation:
         return None if v is None else v == "met"
 
     def term_interval(self, term_id: str) -> confidence.Interval | None:
-        """RMS of one term simulated alone with its 95 % χ² interval (rad)."""
+        """RMS of one term simulated alone with its 95 % bootstrap-t interval (rad)."""
         if self.term_errors is None or (values := self.term_errors.get(term_id)) is None:
             return None
         return confidence.sigma_interval(values)

@@ -259,8 +259,8 @@ def _definitions() -> dict[str, Schema]:
                            "(arcmin; null for an unbounded end)"),
         "ratio": _object({
             "value": _number("simulated / analytic"),
-            "ci95": _array(_number(), minItems=2, maxItems=2,
-                           description="[low, high] of its 95 % interval"),
+            "ci95": _array(_number(null=True), minItems=2, maxItems=2,
+                           description="[low, high] of its 95 % interval (null for an unbounded end)"),
         }, description="a simulated figure over the analytic one, with its interval"),
         "validity_status": _enum(["valid", "first_order_invalid", "impossible"],
                                  "whether first order holds (or gyrocompassing is impossible)"),
@@ -687,6 +687,11 @@ def _simulate_schema() -> Schema:
             "max_abs_arcmin": _arcmin("largest |error|"),
             "rms_arcmin": _arcmin("RMS about zero"),
             "sigma_ci95_arcmin": _or_null(_ref("interval")),
+            "sigma_ci95_method": _enum(
+                ["bootstrap_t", "bootstrap_t_or_chi2"],
+                "how the 95 % intervals of the RMS (this one and each term's) are formed: a "
+                "bootstrap-t over the runs; with fewer than 30 runs also at least as wide as the "
+                "Gaussian χ² interval (docs/model.md, Simulation)"),
             "quantile": _or_null(_object({
                 "probability": _number("the two-sided probability"),
                 "arcmin": _arcmin("the quantile of |ΔA|"),

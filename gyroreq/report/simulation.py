@@ -119,6 +119,7 @@ def simulation_document(sim: SpecSimulation) -> dict[str, Any]:
             "max_abs_arcmin": dist.max_abs / ARCMIN,
             "rms_arcmin": dist.rms / ARCMIN,
             "sigma_ci95_arcmin": _pair(sim.sigma_interval, 1.0),
+            "sigma_ci95_method": sim.sigma_interval_method,
             "quantile": None if quantile is None else {
                 "probability": sim.quantile_probability, "arcmin": quantile.estimate / ARCMIN,
                 "ci95_arcmin": _pair(quantile, 1.0)},
@@ -153,11 +154,12 @@ def _pair(interval: Any, factor: float) -> list[float | None] | None:
 
 
 def _interval_ratio(interval: Any, analytic: float) -> dict[str, Any] | None:
-    """simulated/analytic with the interval carried over (None where the analytic figure is 0)."""
+    """simulated/analytic with the interval carried over (None where the analytic figure is 0;
+    an unbounded end of the interval is None)."""
     if interval is None or not analytic > 0:
         return None
-    return {"value": interval.estimate / analytic, "ci95": [interval.low / analytic,
-                                                             interval.high / analytic]}
+    ends = [e / analytic if math.isfinite(e) else None for e in (interval.low, interval.high)]
+    return {"value": interval.estimate / analytic, "ci95": ends}
 
 
 def histogram(errors: np.ndarray, bins: int = HISTOGRAM_BINS) -> dict[str, list[float] | list[int]]:
