@@ -42,6 +42,15 @@ class Term:
     core: bool = True
     time: str = "constant"
 
+    @property
+    def characteristic(self) -> bool:
+        """Used as written, not drawn per run: pulse values and noise densities.
+
+        The turntable's terms are drawn (``indexing.angle_error`` per stop, although its
+        nature is ``random``, and ``indexing.repeatability`` per turn and axis).
+        """
+        return self.group != "indexing" and self.nature in ("quantization", "random")
+
 
 TERMS: tuple[Term, ...] = (
     Term("gyro.bias_repeatability", "gyro", "run-to-run bias", "Δω",

@@ -58,11 +58,6 @@ def test_runs_to_decide_from_the_chi_square_half_width():
     assert confidence.runs_to_decide(1.0, 1.0) is None
 
 
-def test_probability_within_is_the_gaussian_two_sided_probability():
-    assert confidence.probability_within(1.0, 1.959964) == pytest.approx(0.95, abs=1e-6)
-    assert confidence.probability_within(1.0, 3.0) == pytest.approx(0.9973, abs=1e-4)
-
-
 # ----------------------------------------------------------------- simulate verdicts
 
 def failing_by(tmp_path, fraction: float):

@@ -9,6 +9,7 @@ bound Σ|·| (one pulse).
 
 import math
 
+import numpy as np
 import pytest
 
 from gyroreq.analyses.budget import compute_budget
@@ -57,14 +58,43 @@ def test_both_readings_per_term_and_in_total(statistic):
     assert result.total == pytest.approx(expected_total, rel=1e-9)
 
 
+def triangles_and_normal_within(x: float, sigma: float, widths: tuple[float, float]) -> float:
+    """P(|G + T₁ + T₂| ≤ x), G ~ N(0, σ²), T_k triangular on ±w_k (density (1 − |t|/w)/w): a
+    Gauss–Legendre product rule on each triangle's two linear halves (exact to ~1e-12 here)."""
+    nodes, weights = np.polynomial.legendre.leggauss(48)
+
+    def rule(w):  # points and weights of the triangular density on [−w, 0] and [0, w]
+        t = np.concatenate([(nodes - 1) * w / 2, (nodes + 1) * w / 2])
+        return t, np.concatenate([weights, weights]) * w / 2 * (1 - np.abs(t) / w) / w
+
+    (t1, w1), (t2, w2) = rule(widths[0]), rule(widths[1])
+    v = t1[:, None] + t2[None, :]
+    cdf = np.vectorize(lambda z: 0.5 * math.erfc(-z / math.sqrt(2)))
+    inside = cdf((x - v) / sigma) - cdf((-x - v) / sigma)
+    return float(np.sum(w1[:, None] * w2[None, :] * inside))
+
+
 def test_confidence_scales_the_sigma_reading_by_the_gaussian_quantile():
-    """95 % two-sided: z = 1.959964; the values are held at that level, so ΔA = z·σ."""
+    """95 % two-sided: z = 1.959964; the values are held at that level, so ΔA = z·σ.
+
+    The probability of meeting keeps the inputs' distributions: the bias normal (1σ b/W over
+    the axes), each axis' pulse count triangular on ±μ (1σ μ/√6), so ΔA = G + T_x + T_y with
+    T_k on ±|c_k|·μ/(T·W), c = (sin A, cos A); not erf(X/(σ√2)) (0.99516), which would
+    take the pulses as normal."""
     one = compute_budget(spec())
     at95 = compute_budget(spec(confidence="95 %", guard_band="10 %"))
     assert at95.requirement.sigma == pytest.approx(1.959964, rel=1e-6)
     assert at95.total == pytest.approx(1.959964 * one.total, rel=1e-6)
-    p = math.erf(3 * ARCMIN / (one.sigma_rss * math.sqrt(2)))
-    assert at95.probability_of_meeting == pytest.approx(p, rel=1e-9)
+    f = closed_forms(30.0)
+    a = math.radians(30)
+    pulse = f["q_sigma"] * math.sqrt(6)  # μ/(T·W), the one-pulse error of the RSS over the axes
+    p = triangles_and_normal_within(3 * ARCMIN, f["bias_sigma"],
+                                    (math.sin(a) * pulse, math.cos(a) * pulse))
+    assert at95.probability_of_meeting == pytest.approx(p, abs=1e-7)  # the lattice: ~1e-8
+    assert one.probability_of_meeting == pytest.approx(p, abs=1e-7)  # the 1σ values are the same
+    assert at95.meeting.method == "convolution"
+    gaussian = math.erf(3 * ARCMIN / (one.sigma_rss * math.sqrt(2)))
+    assert abs(p - gaussian) > 5e-5  # the difference the test resolves (9.6e-5)
     assert at95.accepted == (at95.total <= 0.9 * 3 * ARCMIN)
 
 

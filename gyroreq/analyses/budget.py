@@ -10,12 +10,13 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
-from typing import TYPE_CHECKING, Any
+from functools import cached_property
+from typing import TYPE_CHECKING, Any, Literal
 
-from gyroreq.analyses.confidence import probability_within
 from gyroreq.model import ModelOptions, OperatingPoint, sensitivities, validity
 from gyroreq.model.combination import combine_rss, combine_sum, contributions, variance_shares
 from gyroreq.model.operating_point import READINGS
+from gyroreq.model.total_distribution import input_shape, total_distribution
 from gyroreq.model.validity import RELATIVE_LIMIT, TOTAL_LIMIT, Validity
 from gyroreq.numbers import format_number
 from gyroreq.solve.sensitivities import spec_sensitivities
@@ -99,17 +100,25 @@ class BudgetResult:
             return False
         return bool(self.total <= self.requirement.azimuth * (1 + 1e-12))
 
-    @property
-    def probability_of_meeting(self) -> float | None:
-        """P(|ΔA| ≤ requirement) for one unit, ΔA Gaussian with the σ reading's total (1σ).
+    @cached_property
+    def meeting(self) -> Meeting | None:
+        """P(|ΔA| ≤ requirement) for one unit and how it was formed (:func:`probability_of_meeting`).
 
-        The budget's figures are at the requirement's level k, so 1σ = σ-reading RSS / k.
-        None without a requirement or an assessment (docs/model.md, "Readings").
+        The budget's figures are at the requirement's level k, so each term's 1σ is its
+        σ-reading figure / k. None without a requirement or an assessment, or when
+        gyrocompassing is impossible (docs/model.md, "Readings").
         """
         req = self.requirement
         if req is None or not self.assessed or self.impossible:
             return None
-        return probability_within(self.sigma_rss / req.sigma, req.azimuth)
+        sigmas = {t.id: t.sigma_error / req.sigma for t in self.terms if t.given}
+        levels = {t.id: t.sigma_given for t in self.terms if t.given}
+        return probability_of_meeting(self.op, self.options, sigmas, levels, req.azimuth)
+
+    @property
+    def probability_of_meeting(self) -> float | None:
+        """P(|ΔA| ≤ requirement) for one unit (:attr:`meeting`)."""
+        return None if self.meeting is None else self.meeting.probability
 
     @property
     def accepted(self) -> bool | None:
@@ -129,6 +138,34 @@ class BudgetResult:
         if not self.assessed:
             return "not_assessed"
         return "met" if self.met else "not_met"
+
+
+ProbabilityMethod = Literal["gaussian", "convolution"]
+
+
+@dataclass(frozen=True)
+class Meeting:
+    """The probability that one unit meets the requirement, and how it was computed."""
+
+    probability: float
+    method: ProbabilityMethod
+    """``gaussian``: every input normal, erf(X/(σ√2)); ``convolution``: some input uniform or a
+    pulse count, the distribution of ΔA convolved numerically."""
+
+
+def probability_of_meeting(op: OperatingPoint, options: ModelOptions, sigmas: Mapping[str, float],
+                           levels: Mapping[str, float | str | None], requirement: float) -> Meeting:
+    """P(|ΔA| ≤ requirement) from each term's 1σ azimuth error under the σ reading (rad) and the
+    level its value is given at (a number k for kσ, ``"bound"``), for one unit.
+
+    Each term's per-component draws are distributed as declared (normal, uniform for a bound,
+    triangular for a pulse count, :func:`gyroreq.model.total_distribution.input_shape`) and
+    independent; the total's distribution is their convolution
+    (:func:`gyroreq.model.total_distribution.probability_within`). docs/model.md, "Readings".
+    """
+    shapes = {tid: input_shape(tid, levels.get(tid)) for tid in sigmas}
+    total = total_distribution(op, reading_options(options, "sigma"), sigmas, shapes)
+    return Meeting(total.probability_within(requirement), "gaussian" if total.gaussian else "convolution")
 
 
 def compute_budget(spec: Spec) -> BudgetResult:

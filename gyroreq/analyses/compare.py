@@ -25,8 +25,12 @@ from typing import Any
 
 import numpy as np
 
-from gyroreq.analyses.budget import reading_options, validity_reason
-from gyroreq.analyses.confidence import probability_within
+from gyroreq.analyses.budget import (
+    ProbabilityMethod,
+    probability_of_meeting,
+    reading_options,
+    validity_reason,
+)
 from gyroreq.analyses.executor import Executor, LocalExecutor
 from gyroreq.errors import InfeasibleError, InputError
 from gyroreq.inputs.allocation_spec import AllocationSpec, Scenario, parse_allocation
@@ -338,7 +342,10 @@ class CandidateResult:
     validity: Validity | None = None
     validity_reason: str | None = None
     probability_of_meeting: float | None = None
-    """P(|ΔA| ≤ requirement) for one unit: ΔA Gaussian with the σ reading's total (assessed terms)."""
+    """P(|ΔA| ≤ requirement) for one unit from the assessed terms' declared distributions
+    (:func:`gyroreq.analyses.budget.probability_of_meeting`)."""
+    probability_method: ProbabilityMethod | None = None
+    """How :attr:`probability_of_meeting` was formed: ``gaussian`` or ``convolution``."""
     fill_in: dict[str, float] | None = None
     """Per unstated term, the ΔA (rad, binding scenario) of the median value stated by the other
     candidates of the same grade; None when the assessment is complete."""
@@ -542,10 +549,13 @@ def _assess(candidate: Candidate, sens: list[np.ndarray], tolerances: Tolerances
         tolerance_si=None if tol is None or math.isnan(tol[i]) else float(tol[i]), share=float(shares[i]))
         for i, t in enumerate(TERMS) if t.core or given[i]]
     checked = validity.check(scenario_list[binding].op, spec.options, values)
-    sigma_total = float(combine_rss(contributions(
-        sensitivities(scenario_list[binding].op, reading_options(spec.options, "sigma")), values)))
-    probability = None if checked.status == "impossible" else \
-        probability_within(sigma_total / requirement.sigma, requirement.azimuth)
+    binding_op = scenario_list[binding].op
+    sigma_errors = contributions(sensitivities(binding_op, reading_options(spec.options, "sigma")), values)
+    meeting = None if checked.status == "impossible" else probability_of_meeting(
+        binding_op, spec.options,
+        {t.id: float(sigma_errors[i]) / requirement.sigma for i, t in enumerate(TERMS) if given[i]},
+        {tid: v.level for t in TERMS if (v := candidate.value(tid := t.id)) is not None},
+        requirement.azimuth)
     ready = None if checked.status == "impossible" else readiness_time(
         [s.op for s in scenario_list], spec.options, values, requirement.azimuth,
         requirement.combine, laws)
@@ -553,7 +563,8 @@ def _assess(candidate: Candidate, sens: list[np.ndarray], tolerances: Tolerances
     return CandidateResult(candidate=candidate, terms=terms, totals=totals, rss=rss,
                            sum=total_sum, binding=binding, target=requirement.azimuth,
                            combine=requirement.combine, readiness_time=ready, validity=checked,
-                           probability_of_meeting=probability,
+                           probability_of_meeting=None if meeting is None else meeting.probability,
+                           probability_method=None if meeting is None else meeting.method,
                            validity_reason=validity_reason(checked, scenario_list[binding].op,
                                                            given_values))
 

@@ -223,10 +223,3 @@ def runs_to_decide(estimate: float, requirement: float, level: float = LEVEL,
     k = kurtosis if math.isfinite(kurtosis) and kurtosis > 1 else 3.0
     z = NormalDist().inv_cdf((1 + level) / 2)
     return math.ceil((z * estimate * math.sqrt((k - 1) / 4) / gap) ** 2)
-
-
-def probability_within(sigma: float, requirement: float) -> float:
-    """P(|ΔA| ≤ requirement) for a zero-mean Gaussian ΔA of standard deviation ``sigma``."""
-    if sigma <= 0:
-        return 1.0
-    return math.erf(requirement / (sigma * math.sqrt(2.0)))

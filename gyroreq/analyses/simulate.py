@@ -181,13 +181,9 @@ def g_sensitivity_components(configuration: Configuration) -> tuple[tuple[int, i
 
 
 def is_characteristic(term_id: str) -> bool:
-    """True for the terms used as written, not drawn per run: pulse values and noise densities.
-
-    The turntable's terms are drawn (``indexing.angle_error`` per stop, although its nature
-    is ``random``, and ``indexing.repeatability`` per turn and axis).
-    """
-    term = TERM_BY_ID[term_id]
-    return term.group != "indexing" and term.nature in ("quantization", "random")
+    """True for the terms used as written, not drawn per run: pulse values and noise densities
+    (:attr:`gyroreq.terms.Term.characteristic`)."""
+    return TERM_BY_ID[term_id].characteristic
 
 
 @dataclass(frozen=True)

@@ -627,6 +627,23 @@ def coefficients(lin: Linearization, op: OperatingPoint, options: ModelOptions,
                      op.procedure.indexed, term_id, options)[0]
 
 
+def draw_coefficients(lin: Linearization, op: OperatingPoint, options: ModelOptions,
+                      term_id: str) -> np.ndarray:
+    """c_kr of one term: (cases, components, r), rad of azimuth per SI unit of each
+    independent draw, before :func:`coefficients` combines the r factors.
+
+    c_kr = Σ_p L_pr·(G·D_p)·P_k(p): component k and factor r of the time law (one turn's
+    bias step, one stop's angle error, one dwell's pulse count, …; r = 1 for a constant
+    error at one position). With x_kr the independent zero-mean draws of 1σ x, the term's
+    azimuth error is Σ_kr c_kr·x_kr (docs/model.md, "Readings": the distribution of the total).
+    """
+    term = TERM_BY_ID[term_id]
+    factors = time_factors(op.procedure, op.alignment_time, term.time, options.in_run,
+                           options.in_run_weight)                                   # (P, r)
+    return _factor_coefficients(dwell_coefficients(lin, op, options, term_id), factors[None],
+                                op.procedure.indexed)[0]
+
+
 def time_factors_over_time(procedure: Procedure, times: np.ndarray, law: str,
                            options: ModelOptions) -> np.ndarray:
     """(T, P, r): the time law's L (:func:`~gyroreq.model.dwells.time_factors`) at each total
@@ -660,6 +677,18 @@ def _weighted(spatial: np.ndarray, factors: np.ndarray, indexed: bool, term_id: 
     One dwell and one factor: a product. Several dwells: at one time an einsum, at many one
     matrix product per time (the same sums, added in another order: equal to ~1e-15).
     """
+    c = _factor_coefficients(spatial, factors, indexed)
+    if c.shape[-1] == 1:
+        return c[..., 0]
+    term = TERM_BY_ID[term_id]
+    if term.time == "pulse" and _rule(term.nature, options)[0] == "sum":
+        return np.sum(np.abs(c), -1)
+    return np.sqrt(np.sum(c**2, -1))
+
+
+def _factor_coefficients(spatial: np.ndarray, factors: np.ndarray, indexed: bool) -> np.ndarray:
+    """c_kr(T) = Σ_p L_pr(T)·(G·D_p)·P_k(p): (T, cases, components, r), an exact cancellation
+    (below :data:`CANCELLED` of the sum of the dwells' magnitudes) set to 0 (``indexed``)."""
     if factors.shape[1:] == (1, 1) and spatial.shape[-1] == 1:
         c = (spatial[None, :, :, 0] * factors[:, 0, 0][:, None, None])[..., None]
     else:
@@ -667,12 +696,7 @@ def _weighted(spatial: np.ndarray, factors: np.ndarray, indexed: bool, term_id: 
     if indexed:  # what cancels, cancels exactly (not to 1e-16 of rounding)
         scale = _dwell_sum(np.abs(spatial), np.abs(factors))
         c = np.where(np.abs(c) <= CANCELLED * scale, 0.0, c)
-    if c.shape[-1] == 1:
-        return c[..., 0]
-    term = TERM_BY_ID[term_id]
-    if term.time == "pulse" and _rule(term.nature, options)[0] == "sum":
-        return np.sum(np.abs(c), -1)
-    return np.sqrt(np.sum(c**2, -1))
+    return c
 
 
 def _dwell_sum(spatial: np.ndarray, factors: np.ndarray) -> np.ndarray:

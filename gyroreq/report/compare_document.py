@@ -107,6 +107,7 @@ def _candidate(c: CandidateResult, rank: int, result: CompareResult) -> dict[str
         "verdict": "impossible" if c.impossible else (
             ("met" if c.met else "not_met") + (" (partial)" if c.missing_terms else "")),
         "probability_of_meeting": c.probability_of_meeting,
+        "probability_method": c.probability_method,
         "unstated_fill_in_arcmin": None if c.fill_in is None else
         {tid: v / ARCMIN for tid, v in c.fill_in.items()},
         "unstated_plausible": c.plausible,

@@ -176,6 +176,7 @@ def budget_document(result: BudgetResult) -> dict[str, Any]:
             "guard_band": req.guard_band,
             "verdict": result.verdict,
             "probability_of_meeting": result.probability_of_meeting,
+            "probability_method": None if result.meeting is None else result.meeting.method,
             "decision": None if result.accepted is None else {
                 "accept": result.accepted,
                 "rule": f"accept when the judged total ≤ (1 − {req.guard_band:g}) × the requirement",

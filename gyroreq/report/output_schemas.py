@@ -254,6 +254,12 @@ def _definitions() -> dict[str, Schema]:
             "sigma": _number("the requirement's statistical level k (kσ)"),
         }, closed=False, description="the spec's azimuth requirement"),
         "combine": _enum(["rss", "sum"], "how the terms' errors combine into the total"),
+        "probability_method": _enum(
+            ["gaussian", "convolution"],
+            "how probability_of_meeting is formed: gaussian (every input normal: erf(X/(σ√2))) or "
+            "convolution (some input a uniform bound or a pulse count: the distribution of ΔA "
+            "convolved numerically from the declared per-axis distributions; docs/model.md, "
+            "Readings)", null=True),
         "interval": _array(_arcmin("an end of the 95 % interval", null="unbounded"), minItems=2,
                            maxItems=2, description="[low, high] of a 95 % confidence interval "
                            "(arcmin; null for an unbounded end)"),
@@ -343,8 +349,10 @@ def _report_requirement() -> Schema:
         "confidence": _number("the two-sided confidence replacing sigma (null: none)", null=True),
         "guard_band": _number("the guard band, a fraction of the requirement"),
         "verdict": _ref("verdict"),
-        "probability_of_meeting": _number("P(|ΔA| ≤ requirement), Gaussian, σ reading (null: "
-                                          "not assessed or impossible)", null=True),
+        "probability_of_meeting": _number("P(|ΔA| ≤ requirement) for one unit, σ reading, from the "
+                                          "inputs' declared distributions (null: not assessed or "
+                                          "impossible)", null=True),
+        "probability_method": _ref("probability_method"),
         "decision": _or_null(_object({
             "accept": _boolean(),
             "rule": _string("the accept rule in words"),
@@ -541,7 +549,9 @@ def _candidate() -> Schema:
         "met": _boolean("whether the assessed terms meet the requirement"),
         "verdict": _enum(["met", "not_met", "met (partial)", "not_met (partial)", "impossible"],
                          "the verdict; '(partial)': some terms not stated"),
-        "probability_of_meeting": _number("P(|ΔA| ≤ requirement), assessed terms", null=True),
+        "probability_of_meeting": _number("P(|ΔA| ≤ requirement) for one unit, assessed terms, "
+                                          "from their declared distributions", null=True),
+        "probability_method": _ref("probability_method"),
         "unstated_fill_in_arcmin": _or_null(_map_of_terms(
             _arcmin("ΔA of a typical value"), "per unstated term"),
             "typical values for the unstated terms (null: none)"),
