@@ -92,7 +92,8 @@ def test_few_runs_never_decide_a_spec_that_fails_by_five_percent(tmp_path, capsy
 
 
 def test_many_runs_find_a_spec_that_fails_by_five_percent_not_met(tmp_path, capsys):
-    """4000 runs: the χ² interval of σ is ±3.1 %, so 5 % above is outside it."""
+    """4000 runs of Gaussian errors: the interval of σ is about ±3.1 % (z/√(2n)), so 5 % above is
+    outside it."""
     path = failing_by(tmp_path, 0.05)
     code = main(["simulate", str(path), "--runs", "4000", "--seed", "1", "--rate", "2", "--no-progress",
                  "--format", "json"])

@@ -210,3 +210,22 @@ def test_draw_coefficients_combine_to_the_component_coefficients(positions):
         else:
             np.testing.assert_allclose(np.sqrt(np.sum(draws**2, -1)), c, rtol=1e-12, atol=1e-300,
                                        err_msg=f"{tid} ({TERM_BY_ID[tid].time})")
+
+
+def test_the_report_states_the_method(tmp_path, capsys):
+    import json
+
+    import yaml
+
+    from gyroreq.cli import main
+
+    path = tmp_path / "bound.yaml"
+    path.write_text(yaml.safe_dump(BOUND_SPEC), encoding="utf-8")
+    main(["report", str(path), "--format", "json"])
+    req = json.loads(capsys.readouterr().out)["requirement"]
+    assert req["probability_method"] == "convolution"
+    assert req["probability_of_meeting"] == pytest.approx(bound_closed_form()[0], abs=2e-6)
+    out = tmp_path / "r.md"
+    main(["report", str(path), "-o", str(out)])
+    assert "46.40 % (the distribution of ΔA convolved from the inputs' declared distributions" \
+        in out.read_text(encoding="utf-8")

@@ -112,7 +112,7 @@ def test_sigma_interval_half_width_is_the_delta_method_one_for_many_runs():
     assert k == pytest.approx(5.25, rel=0.1)
     half = (iv.high - iv.low) / (2 * iv.estimate)
     assert half == pytest.approx(Z95 * math.sqrt((k - 1) / (4 * n)), rel=0.06)
-    # twice as wide as the χ² interval would be: √((5.25 − 1)/2) = 1.46
+    # 1.46 times as wide as the χ² interval: √((5.25 − 1)/2)
     lo, hi = gaussian_chi2(x)
     assert (iv.high - iv.low) / (hi - lo) == pytest.approx(math.sqrt((k - 1) / 2), rel=0.06)
 
@@ -149,3 +149,33 @@ def test_sigma_interval_edge_cases_and_determinism():
     assert confidence.sigma_interval(x) == confidence.sigma_interval(x.copy())
     tiny = confidence.sigma_interval(x * 1e-90)  # x⁴ would underflow unscaled
     assert tiny.low / 1e-90 == pytest.approx(confidence.sigma_interval(x).low, rel=1e-12)
+
+
+def test_the_documents_name_the_interval_method(tmp_path, capsys):
+    """JSON ``simulated.sigma_ci95_method``; Markdown and HTML say it in words; an HTML verdict
+    that the interval leaves open is 'undecided', not 'not met'."""
+    import json
+
+    import yaml
+
+    from gyroreq.cli import main
+
+    path = tmp_path / "spec.yaml"
+    path.write_text(yaml.safe_dump({
+        "gyroreq": 1, "name": "interval method", "site": {"latitude": "45 deg"},
+        "alignment": {"time": "1 min", "max_tilt": "0 deg", "heading": "0 deg"},
+        "requirement": {"azimuth": "3.3 arcmin"},       # the 1σ is 3.23′: undecided at 40 runs
+        "sensors": {"gyro": {"bias_repeatability": "0.01 deg/h"}}}), encoding="utf-8")
+    for runs, method in ((40, "bootstrap_t"), (10, "bootstrap_t_or_chi2")):
+        common = ["simulate", str(path), "--runs", str(runs), "--rate", "2", "--no-progress"]
+        main([*common, "--format", "json"])
+        doc = json.loads(capsys.readouterr().out)
+        assert doc["simulated"]["sigma_ci95_method"] == method
+        assert doc["requirement"]["verdict"] == "undecided"
+        for fmt in ("md", "html"):
+            out = tmp_path / f"sim.{fmt}"
+            main([*common, "-o", str(out)])
+            text = out.read_text(encoding="utf-8")
+            assert "bootstrap-t intervals over the runs" in text, fmt
+            assert ("widened to at least the χ² interval" in text) == (method != "bootstrap_t"), fmt
+            assert "undecided" in text, fmt
