@@ -58,11 +58,6 @@ def test_runs_to_decide_from_the_chi_square_half_width():
     assert confidence.runs_to_decide(1.0, 1.0) is None
 
 
-def test_probability_within_is_the_gaussian_two_sided_probability():
-    assert confidence.probability_within(1.0, 1.959964) == pytest.approx(0.95, abs=1e-6)
-    assert confidence.probability_within(1.0, 3.0) == pytest.approx(0.9973, abs=1e-4)
-
-
 # ----------------------------------------------------------------- simulate verdicts
 
 def failing_by(tmp_path, fraction: float):
@@ -97,7 +92,8 @@ def test_few_runs_never_decide_a_spec_that_fails_by_five_percent(tmp_path, capsy
 
 
 def test_many_runs_find_a_spec_that_fails_by_five_percent_not_met(tmp_path, capsys):
-    """4000 runs: the χ² interval of σ is ±3.1 %, so 5 % above is outside it."""
+    """4000 runs of Gaussian errors: the interval of σ is about ±3.1 % (z/√(2n)), so 5 % above is
+    outside it."""
     path = failing_by(tmp_path, 0.05)
     code = main(["simulate", str(path), "--runs", "4000", "--seed", "1", "--rate", "2", "--no-progress",
                  "--format", "json"])

@@ -184,13 +184,9 @@ def g_sensitivity_components(configuration: Configuration) -> tuple[tuple[int, i
 
 
 def is_characteristic(term_id: str) -> bool:
-    """True for the terms used as written, not drawn per run: pulse values and noise densities.
-
-    The turntable's terms are drawn (``indexing.angle_error`` per stop, although its nature
-    is ``random``, and ``indexing.repeatability`` per turn and axis).
-    """
-    term = TERM_BY_ID[term_id]
-    return term.group != "indexing" and term.nature in ("quantization", "random")
+    """True for the terms used as written, not drawn per run: pulse values and noise densities
+    (:attr:`gyroreq.terms.Term.characteristic`)."""
+    return TERM_BY_ID[term_id].characteristic
 
 
 @dataclass(frozen=True)
@@ -1546,8 +1542,13 @@ class SpecSimulation:
 
     @cached_property
     def sigma_interval(self) -> confidence.Interval:
-        """σ (RMS about zero) of the simulated errors with its 95 % χ² interval (rad)."""
+        """σ (RMS about zero) of the simulated errors with its 95 % bootstrap-t interval (rad)."""
         return confidence.sigma_interval(self.errors)
+
+    @property
+    def sigma_interval_method(self) -> confidence.SigmaIntervalMethod:
+        """How the σ intervals of these runs are formed (:func:`confidence.sigma_interval_method`)."""
+        return confidence.sigma_interval_method(self.runs)
 
     @property
     def quantile_probability(self) -> float | None:
@@ -1585,7 +1586,9 @@ class SpecSimulation:
         req, interval = self.budget.requirement, self.judged_interval
         if self.verdict != "undecided" or req is None or interval is None:
             return None
-        return max(confidence.runs_to_decide(interval.estimate, req.azimuth) or 0, self.runs + 1)
+        kurtosis = confidence.kurtosis_about_zero(self.errors)
+        return max(confidence.runs_to_decide(interval.estimate, req.azimuth, kurtosis=kurtosis) or 0,
+                   self.runs + 1)
 
     @property
     def requirement_met(self) -> bool | None:
@@ -1594,7 +1597,7 @@ class SpecSimulation:
         return None if v is None else v == "met"
 
     def term_interval(self, term_id: str) -> confidence.Interval | None:
-        """RMS of one term simulated alone with its 95 % χ² interval (rad)."""
+        """RMS of one term simulated alone with its 95 % bootstrap-t interval (rad)."""
         if self.term_errors is None or (values := self.term_errors.get(term_id)) is None:
             return None
         return confidence.sigma_interval(values)
