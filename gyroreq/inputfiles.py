@@ -3,7 +3,7 @@
 A command reads some inputs directly (its arguments) and others through them: the
 datasheets of a spec's ``candidates:`` list and its globs, a check's stored report, a
 ``--template``, an Allan log, a JSON report given to ``diff``. Every reader records the
-path here (:func:`record`); :func:`gyroreq.report.output.write_atomic_with` refuses a target
+path here (:func:`record`); :func:`gyroreq.report.output.write_outputs` refuses a target
 that is one of them (:func:`input_named`). The CLI starts each command with :func:`clear`.
 """
 

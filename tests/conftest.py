@@ -83,3 +83,23 @@ def datasheet_with(tmp_path: Path, name: str = "sheet.yaml", **fields: object) -
     path = tmp_path / name
     path.write_text(yaml.safe_dump(sheet, allow_unicode=True), encoding="utf-8")
     return path
+
+
+def own_null_device(folder: Path, name: str = "null") -> Path:
+    """A character device like /dev/null (major 1, minor 3) made in ``folder``: the tests aim
+    commands at it, never at the machine's /dev/null. Skips without the right to make one."""
+    import os
+    import stat
+
+    node = folder / name
+    try:
+        os.mknod(node, 0o666 | stat.S_IFCHR, os.makedev(1, 3))
+    except (PermissionError, AttributeError, OSError) as exc:
+        pytest.skip(f"cannot make a device node here ({exc}): needs root")
+    return node
+
+
+@pytest.fixture
+def null_device(tmp_path: Path) -> Path:
+    """:func:`own_null_device` in the test's temporary folder."""
+    return own_null_device(tmp_path)

@@ -165,12 +165,13 @@ def test_report_path_from_the_spec(tmp_path, capsys):
     assert run(capsys, str(spec))[0] == 0
 
 
-def test_check_imports_no_solver():
+def test_check_imports_no_solver(tmp_path):
     import subprocess
     import sys
 
+    out_file = str(tmp_path / "check.md")
     code = ("import sys; from gyroreq.cli import main\n"
-            f"main(['check', {BALANCED!r}, {CYCLONE4!r}, '-o', '/dev/null'])\n"
+            f"main(['check', {BALANCED!r}, {CYCLONE4!r}, '-o', {out_file!r}])\n"
             "print('cvxpy' in sys.modules, 'matplotlib' in sys.modules)")
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert proc.stdout.split() == ["False", "False"], proc.stderr

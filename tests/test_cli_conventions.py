@@ -19,9 +19,9 @@ import pytest
 from conftest import ROOT, one_line
 
 import gyroreq.inputs.yamlio as yamlio
+import gyroreq.report.output as output
 from gyroreq.cli import INTERRUPTED, build_parser, main
 from gyroreq.cli.examples import EXAMPLES
-from gyroreq.report.output import write_atomic_with
 
 SPEC = ROOT / "specs" / "cyclone4.yaml"
 BALANCED = ROOT / "specs" / "balanced.yaml"
@@ -73,16 +73,16 @@ def test_ctrl_c_is_one_line_exit_130_and_leaves_no_file(tmp_path, args):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_an_interrupt_while_writing_leaves_the_old_file_and_no_temporary(tmp_path):
+def test_an_interrupt_while_writing_leaves_the_old_file_and_no_temporary(tmp_path, monkeypatch):
     target = tmp_path / "report.md"
     target.write_text("old\n", encoding="utf-8")
 
-    def write(tmp: str) -> None:
-        Path(tmp).write_text("half", encoding="utf-8")
+    def interrupted(fd: int) -> None:  # Ctrl-C once the temporary file holds the data
         raise KeyboardInterrupt
 
+    monkeypatch.setattr(output.os, "fsync", interrupted)
     with pytest.raises(KeyboardInterrupt):
-        write_atomic_with(target, write)
+        output.write_atomic(target, "new\n")
     assert target.read_text(encoding="utf-8") == "old\n"
     assert [p.name for p in tmp_path.iterdir()] == ["report.md"]
 

@@ -451,14 +451,16 @@ def test_unknown_term_name_in_a_user_template_is_shown_as_is(tmp_path, capsys, c
     assert capsys.readouterr().out.strip() == "gyro.bogus|pulse value"
 
 
-def test_output_to_a_device_is_written_through_not_replaced(tmp_path, cyclone4_path):
-    """-o /dev/null keeps /dev/null a character device (it was replaced by a regular file)."""
+def test_output_to_a_device_is_written_through_not_replaced(null_device, cyclone4_path):
+    """-o onto a character device (one of the test's own, like /dev/null) keeps it a
+    character device (as root, -o /dev/null replaced the machine's /dev/null by a file)."""
     import stat
 
-    before = os.stat("/dev/null")
-    assert main(["report", str(cyclone4_path), "-o", "/dev/null"]) == 1
-    after = os.stat("/dev/null")
+    before = os.stat(null_device)
+    assert main(["report", str(cyclone4_path), "-o", str(null_device)]) == 1
+    after = os.stat(null_device)
     assert stat.S_ISCHR(after.st_mode) and after.st_rdev == before.st_rdev
+    assert sorted(p.name for p in null_device.parent.iterdir()) == ["null"]
 
 
 def test_output_through_a_symlink_replaces_its_target_and_keeps_the_link(tmp_path, cyclone4_path):

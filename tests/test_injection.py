@@ -175,9 +175,9 @@ def test_template_size_limit_keeps_memory_small(tmp_path):
     """Before: ``{{ 'x' * 10**9 }}`` took 3 GB of memory. After: the CLI stays small."""
     template = tmp_path / "big.md.j2"
     template.write_text("{% set s = 'x' * 40000000 %}{{ s ~ s }}\n", encoding="utf-8")
-    with subprocess.Popen([sys.executable, "-m", "gyroreq", "report", str(SPEC), "--template",
-                           str(template), "-o", str(tmp_path / "out.md")],
-                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE) as proc:
+    with open(tmp_path / "stdout", "wb") as sink, subprocess.Popen(
+            [sys.executable, "-m", "gyroreq", "report", str(SPEC), "--template", str(template),
+             "-o", str(tmp_path / "out.md")], stdout=sink, stderr=subprocess.PIPE) as proc:
         _, status, usage = os.wait4(proc.pid, 0)  # this child's own peak memory
         proc.returncode = os.waitstatus_to_exitcode(status)
         err = proc.stderr.read().decode() if proc.stderr else ""

@@ -27,7 +27,7 @@ import pytest
 from conftest import ROOT
 
 from gyroreq.cli import main
-from gyroreq.report import bundle
+from gyroreq.report import output
 from gyroreq.report.i18n import _MESSAGES, Translator
 from gyroreq.report.render import latex_escape
 
@@ -273,7 +273,7 @@ def test_existing_folder_is_replaced_atomically_and_foreign_files_are_kept(tmp_p
         raise KeyboardInterrupt
 
     with monkeypatch.context() as m:  # Ctrl-C while the new folder takes the old one's place
-        m.setattr(bundle, "_exchange", interrupted)
+        m.setattr(output, "_exchange", interrupted)
         assert main(["report", spec, "--format", "tex", "--lang", "ru", "-o", str(out)]) != 0
     assert (out / "report.tex").read_text(encoding="utf-8") == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["existing"]  # no temporary folder left
@@ -292,12 +292,14 @@ def test_existing_folder_is_replaced_atomically_and_foreign_files_are_kept(tmp_p
 
 
 def test_failed_zip_leaves_nothing(tmp_path, capsys, monkeypatch):
+    """The disk fills while the archive is written (the archive is made in memory and written
+    by the one writer, whose fsync reports it)."""
     archive = tmp_path / "r.zip"
 
     def broken(*args, **kwargs):
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(zipfile.ZipFile, "writestr", broken)
+    monkeypatch.setattr(output.os, "fsync", broken)
     assert main(["report", str(ROOT / "specs" / "balanced.yaml"), "--format", "tex",
                  "-o", str(archive)]) == 2
     err = capsys.readouterr().err.strip().splitlines()

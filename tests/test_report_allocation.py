@@ -115,9 +115,10 @@ def test_no_requirement_keeps_the_budget_only_report(tmp_path, capsys):
     assert "| Error | Id | Value | ΔA, ′ (1σ) | σ reading, ′ | bound, ′ | Share of variance |\n" in out
 
 
-def test_the_exact_path_does_not_import_cvxpy(cyclone4_path):
+def test_the_exact_path_does_not_import_cvxpy(cyclone4_path, tmp_path):
+    out_file = str(tmp_path / "report.json")
     code = ("import sys; from gyroreq.cli import main; "
-            f"main(['report', {str(cyclone4_path)!r}, '--format', 'json', '-o', '/dev/null']); "
+            f"main(['report', {str(cyclone4_path)!r}, '--format', 'json', '-o', {out_file!r}]); "
             "print('cvxpy' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert out.stdout.strip() == "False"

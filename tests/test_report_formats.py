@@ -94,10 +94,11 @@ def test_html_escapes_hostile_names(tmp_path):
     assert "&lt;script&gt;alert(1)&lt;/script&gt;" in html
 
 
-def test_markdown_and_json_do_not_import_matplotlib_or_cvxpy(cyclone4_path):
+def test_markdown_and_json_do_not_import_matplotlib_or_cvxpy(cyclone4_path, tmp_path):
     for fmt in ("md", "json", "csv"):
+        out_file = str(tmp_path / f"report.{fmt}")
         code = ("import sys; from gyroreq.cli import main\n"
-                f"main(['report', {str(cyclone4_path)!r}, '--format', '{fmt}', '-o', '/dev/null'])\n"
+                f"main(['report', {str(cyclone4_path)!r}, '--format', '{fmt}', '-o', {out_file!r}])\n"
                 "print(','.join(m for m in ('matplotlib', 'cvxpy') if m in sys.modules))")
         proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
         assert proc.stdout.strip() == "", (fmt, proc.stdout, proc.stderr)

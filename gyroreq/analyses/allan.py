@@ -1160,18 +1160,21 @@ def figure_svg(analysis: AllanAnalysis, mask: AllanMask | None = None) -> str:
     return svg(allan_figure(analysis, mask))
 
 
-def write_png(analysis: AllanAnalysis, mask: AllanMask | None, path: str,
-              dpi: float = 130.0) -> None:
-    """The figure as a PNG at ``path`` (a plain file path: the caller writes atomically)."""
+def png_bytes(analysis: AllanAnalysis, mask: AllanMask | None, dpi: float = 130.0) -> bytes:
+    """The figure as PNG bytes (the caller writes them: :mod:`gyroreq.report.output`)."""
+    import io
+
     from gyroreq.report.plots import STYLE, pyplot
 
     plt = pyplot()
     fig = allan_figure(analysis, mask)
+    buf = io.BytesIO()
     try:
         with plt.rc_context(STYLE):
-            fig.savefig(path, format="png", dpi=dpi, bbox_inches="tight", metadata={"Software": None})
+            fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight", metadata={"Software": None})
     finally:
         plt.close(fig)
+    return buf.getvalue()
 
 
 def mask_verdicts(analysis: AllanAnalysis, mask: AllanMask) -> list[dict[str, Any]]:

@@ -6,8 +6,6 @@ import argparse
 import datetime
 import os
 import sys
-import tempfile
-from collections.abc import Callable
 from pathlib import Path
 
 from gyroreq.errors import InputError
@@ -66,13 +64,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def _check_output(path: str | None, suffixes: tuple[str, ...], option: str,
                   inputs: dict[str, str]) -> None:
-    from gyroreq.report.output import check_output_path
+    from gyroreq.report.output import check_output_path, is_special
 
     if path is None or (path == "-" and option == "--output"):
         return
     name = check_output_path(path, option=option)
     suffix = Path(name).suffix.lower()
-    if (suffix and suffix not in suffixes) or (not suffix and option != "--output"):
+    named = not is_special(name)  # a device or FIFO is written through whatever its name
+    if named and ((suffix and suffix not in suffixes) or (not suffix and option != "--output")):
         raise InputError(f"expected a file name ending in {' or '.join(suffixes)}", file=name,
                          field=option)
     folder = os.path.dirname(name) or "."
@@ -113,10 +112,11 @@ def run(args: argparse.Namespace) -> int:
         datasheet_document,
         datasheet_text,
         html_page,
+        png_bytes,
         require_allantools,
-        write_png,
     )
     from gyroreq.cli.common import check_dpi
+    from gyroreq.report.output import Output, write_outputs
 
     check_dpi(args.dpi)
     require_allantools()
@@ -144,61 +144,15 @@ def run(args: argparse.Namespace) -> int:
     document = datasheet_document(analysis, meta)
     stdout = args.output in (None, "-")
     text = datasheet_text(document, file=None if stdout else args.output)
-    outputs: list[tuple[str, Callable[[str], None], str]] = []
+    outputs: list[Output] = []
     if not stdout:
-        outputs.append((args.output, _text_writer(text), "--output"))
+        outputs.append(Output(args.output, text.encode("utf-8"), "--output"))
     if args.html:
-        outputs.append((args.html, _text_writer(html_page(analysis, document, mask)), "--html"))
+        outputs.append(Output(args.html, html_page(analysis, document, mask).encode("utf-8"),
+                              "--html"))
     if args.png:
-        outputs.append((args.png, lambda tmp: write_png(analysis, mask, tmp, args.dpi or 130.0),
-                        "--png"))
-    write_all(outputs)
+        outputs.append(Output(args.png, png_bytes(analysis, mask, args.dpi or 130.0), "--png"))
+    write_outputs(outputs)  # all or none; devices and FIFOs written through
     if stdout:
         sys.stdout.write(text)
     return 0
-
-
-def _text_writer(text: str) -> Callable[[str], None]:
-    def write(tmp: str) -> None:
-        with open(tmp, "w", encoding="utf-8", newline="") as fh:
-            fh.write(text)
-
-    return write
-
-
-def write_all(outputs: list[tuple[str, Callable[[str], None], str]]) -> None:
-    """Write every output to a temporary file beside it, then rename them all.
-
-    A failure while writing any of them leaves none written (and no temporary file);
-    the renames come last, within one folder each (the helpers of
-    :mod:`gyroreq.report.output` name the path and option in the error).
-    """
-    from gyroreq.report.output import check_output_path, file_mode, output_error
-
-    done: list[tuple[str, str, str]] = []
-    try:
-        for path, write, option in outputs:
-            target = Path(check_output_path(path, option=option))
-            try:
-                fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp",
-                                           dir=target.parent if str(target.parent) else ".")
-                os.close(fd)
-            except OSError as exc:
-                raise output_error(path, exc, option) from None
-            done.append((tmp, path, option))
-            try:
-                write(tmp)
-                os.chmod(tmp, file_mode(target))
-            except OSError as exc:
-                raise output_error(path, exc, option) from None
-    except BaseException:
-        for tmp, _, _ in done:
-            Path(tmp).unlink(missing_ok=True)
-        raise
-    for index, (tmp, path, option) in enumerate(done):
-        try:
-            os.replace(tmp, path)
-        except OSError as exc:
-            for rest, _, _ in done[index:]:
-                Path(rest).unlink(missing_ok=True)
-            raise output_error(path, exc, option) from None

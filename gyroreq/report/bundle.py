@@ -8,9 +8,10 @@
     figures/waterfall.pdf
     ...
 
-Writing is atomic: the folder is filled under a temporary name beside it and renamed into
-place (an existing bundle is swapped with it, then removed); the archive is written to a
-temporary file and renamed (:func:`gyroreq.report.output.write_atomic_with`). A failure
+Writing is atomic, by the one writer of :mod:`gyroreq.report.output`: the folder is filled
+under a temporary name beside it and renamed into place (an existing bundle is swapped with
+it, then removed: :func:`~gyroreq.report.output.write_folder`); the archive is made in
+memory and written like any output (:func:`~gyroreq.report.output.write_bytes`). A failure
 or Ctrl-C leaves the previous bundle, or nothing, never a half-written one. An existing
 folder is replaced only if it holds nothing but a bundle (and what pdfLaTeX made of its
 ``report.tex``): a folder with other files is refused, so that no file of the user's is lost.
@@ -18,10 +19,8 @@ folder is replaced only if it holds nothing but a bundle (and what pdfLaTeX made
 
 from __future__ import annotations
 
+import io
 import os
-import secrets
-import shutil
-import tempfile
 import time
 import zipfile
 from collections.abc import Mapping
@@ -29,7 +28,7 @@ from pathlib import Path
 
 from gyroreq.errors import InputError
 from gyroreq.inputfiles import input_named
-from gyroreq.report.output import output_error, write_atomic_with
+from gyroreq.report.output import output_error, write_bytes, write_folder
 
 REPORT_TEX = "report.tex"
 FIGURES = "figures"
@@ -81,19 +80,21 @@ def write_bundle(path: str, files: Mapping[str, bytes], *, option: str = "--outp
     """
     if _is_zip(path):
         stamp = _ZIP_EPOCH if reproducible else time.localtime()[:6]
-        write_atomic_with(path, lambda tmp: _write_zip(tmp, files, stamp), option=option,
-                          suffix=".zip")
+        write_bytes(path, _zip_bytes(files, stamp), option=option)
     else:
-        _write_folder(path, files, option)
+        folder, exists = _folder_target(path, option)
+        write_folder(folder, files, exists=exists, path=path, option=option)
 
 
-def _write_zip(tmp: str, files: Mapping[str, bytes], stamp: tuple[int, ...]) -> None:
-    with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED) as archive:
+def _zip_bytes(files: Mapping[str, bytes], stamp: tuple[int, ...]) -> bytes:
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", compression=zipfile.ZIP_DEFLATED) as archive:
         for name in sorted(files, key=lambda n: (n != REPORT_TEX, n)):
             info = zipfile.ZipInfo(name, date_time=stamp)  # type: ignore[arg-type]
             info.compress_type = zipfile.ZIP_DEFLATED
             info.external_attr = 0o644 << 16
             archive.writestr(info, files[name])
+    return buf.getvalue()
 
 
 def _folder_target(path: str, option: str) -> tuple[Path, bool]:
@@ -128,97 +129,3 @@ def _folder_target(path: str, option: str) -> tuple[Path, bool]:
             raise InputError(f"holds a file this command read (its {what}: {relative}); "
                              "expected another folder", file=path, field=option)
     return folder, True
-
-
-def _write_folder(path: str, files: Mapping[str, bytes], option: str) -> None:
-    folder, exists = _folder_target(path, option)
-    try:
-        tmp = Path(tempfile.mkdtemp(prefix=f".{folder.name}.", suffix=".tmp", dir=folder.parent))
-    except OSError as exc:
-        raise output_error(path, exc, option) from None
-    try:
-        for name, data in files.items():
-            target = tmp / name
-            target.parent.mkdir(parents=True, exist_ok=True)
-            with open(target, "wb") as fh:
-                fh.write(data)
-                fh.flush()
-                os.fsync(fh.fileno())
-            os.chmod(target, _new_file_mode())
-        for sub in {(tmp / name).parent for name in files} - {tmp}:
-            os.chmod(sub, _new_dir_mode())
-        os.chmod(tmp, (folder.stat().st_mode & 0o7777) if exists else _new_dir_mode())
-        _fsync_dir(tmp)
-        if exists:
-            _swap(tmp, folder)  # tmp now holds the previous bundle
-        else:
-            os.rename(tmp, folder)
-        _fsync_dir(folder.parent)
-    except OSError as exc:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise output_error(path, exc, option) from None
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-    shutil.rmtree(tmp, ignore_errors=True)
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-def _new_file_mode() -> int:
-    return 0o666 & ~_umask()
-
-
-def _new_dir_mode() -> int:
-    return 0o777 & ~_umask()
-
-
-def _fsync_dir(folder: Path) -> None:
-    try:
-        fd = os.open(folder, os.O_RDONLY)
-    except OSError:
-        return
-    try:
-        os.fsync(fd)
-    except OSError:
-        pass
-    finally:
-        os.close(fd)
-
-
-def _swap(new: Path, old: Path) -> None:
-    """Put the folder ``new`` in the place of ``old``; afterwards ``new`` holds the old one.
-
-    One atomic exchange on Linux (``renameat2(RENAME_EXCHANGE)``); elsewhere two renames,
-    the first undone if the second fails or is interrupted."""
-    if _exchange(new, old):
-        return
-    backup = old.parent / f".{old.name}.{os.getpid()}.{secrets.token_hex(4)}.old"
-    os.rename(old, backup)
-    try:
-        os.rename(new, old)
-    except BaseException:
-        os.rename(backup, old)
-        raise
-    os.rename(backup, new)
-
-
-def _exchange(a: Path, b: Path) -> bool:
-    """Exchange two paths atomically where the system can (Linux 3.15+); False if it cannot."""
-    import ctypes
-    import sys
-
-    if not sys.platform.startswith("linux"):
-        return False
-    try:
-        libc = ctypes.CDLL(None, use_errno=True)
-        renameat2 = libc.renameat2
-    except (OSError, AttributeError):
-        return False
-    at_fdcwd, rename_exchange = -100, 2
-    result = renameat2(at_fdcwd, os.fsencode(a), at_fdcwd, os.fsencode(b), rename_exchange)
-    return bool(result == 0)

@@ -8,12 +8,13 @@
 
 from __future__ import annotations
 
+import io
 import itertools
 from pathlib import Path
 from typing import Any
 
 from gyroreq.report.i18n import Translator
-from gyroreq.report.output import write_atomic_with
+from gyroreq.report.output import write_bytes
 from gyroreq.report.plot_text import plain
 from gyroreq.report.plots import STYLE, figure_svg, localize_svg, pyplot
 
@@ -65,7 +66,8 @@ def noise_axes(ax: Any, scenario: dict[str, Any], target: float,
 
 
 def write_plot(doc: dict[str, Any], path: str | Path, dpi: float | None = None) -> None:
-    """Save the figure atomically (format from the suffix: png, svg, pdf; ``dpi`` for PNG)."""
+    """Save the figure (format from the suffix: png, svg, pdf; ``dpi`` for PNG), made in
+    memory and written by :func:`gyroreq.report.output.write_bytes`."""
     plt = pyplot()
     study = doc.get("noise_study")
     panels = 1 + (len(study["scenarios"]) if study else 0)
@@ -77,13 +79,13 @@ def write_plot(doc: dict[str, Any], path: str | Path, dpi: float | None = None) 
             noise_axes(ax, scenario, study["target_arcmin"])
     fig.tight_layout()
     target = Path(path)
+    buf = io.BytesIO()
     try:
-        write_atomic_with(target, lambda tmp: fig.savefig(
-            tmp, format=(target.suffix[1:] or "png"), dpi=dpi or "figure",
-            metadata={"Date": None} if target.suffix == ".svg" else None),
-            option="--plot", suffix=target.suffix or ".png")
+        fig.savefig(buf, format=(target.suffix[1:] or "png"), dpi=dpi or "figure",
+                    metadata={"Date": None} if target.suffix == ".svg" else None)
     finally:
         plt.close(fig)
+    write_bytes(target, buf.getvalue(), option="--plot")
 
 
 def inline_svgs(doc: dict[str, Any], tr: Translator | None = None) -> dict[str, str]:

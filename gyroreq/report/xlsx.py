@@ -78,14 +78,18 @@ def workbook(document: dict[str, Any]) -> Any:
 
 
 def write_xlsx(document: dict[str, Any], path: str | None) -> None:
-    """Save the workbook to ``path`` atomically (a workbook needs a file: ``-o FILE.xlsx``)."""
-    from gyroreq.report.output import write_atomic_with
+    """Save the workbook to ``path`` (a workbook needs a file: ``-o FILE.xlsx``), made in
+    memory and written by :func:`gyroreq.report.output.write_bytes`."""
+    import io
+
+    from gyroreq.report.output import write_bytes
 
     if path in (None, "-"):
         raise InputError("--format xlsx writes a binary workbook: give -o FILE.xlsx",
                          field="--output")
-    book = workbook(document)
-    write_atomic_with(path, book.save, suffix=".xlsx")
+    buf = io.BytesIO()
+    workbook(document).save(buf)
+    write_bytes(path, buf.getvalue())
 
 
 def _cover(sheet: Any, document: dict[str, Any]) -> None:

@@ -49,12 +49,14 @@ import random
 import re
 import resource
 import signal
+import stat
+import subprocess
 import sys
 import tempfile
 import time
 import traceback
 from collections import Counter
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -90,6 +92,50 @@ class Raw(str):
     """YAML text put into the document as it is (anchors, aliases, tags, odd scalars)."""
 
 
+SPECIAL_WORDS = ("@null-device@", "@zero-device@", "@fifo@", "@traversal@")
+"""Placeholders of :data:`WORDS` for special files. No case names the machine's /dev/null,
+/dev/zero or any system path: each case makes its own (:func:`special_files`) in its
+temporary folder and the placeholders become their paths."""
+
+
+@contextlib.contextmanager
+def special_files(folder: Path) -> Iterator[dict[str, str]]:
+    """Make the special files of one case in ``folder``; yield placeholder → path.
+
+    ``@null-device@``, ``@zero-device@``: character devices like /dev/null (1, 3) and
+    /dev/zero (1, 5) made here (without root they cannot be: the path then names nothing).
+    ``@fifo@``: a FIFO with a writer (a shell loop, stopped on exit) that gives every reader
+    one short line, so that a command reading it gets its end of file rather than waiting.
+    ``@traversal@``: ``../`` climbed to the root and back down to a file of this folder.
+    """
+    places: dict[str, str] = {}
+    for word, name, minor in (("@null-device@", "null", 3), ("@zero-device@", "zero", 5)):
+        node = folder / name
+        with contextlib.suppress(OSError):
+            os.mknod(node, 0o666 | stat.S_IFCHR, os.makedev(1, minor))
+        places[word] = str(node)
+    fifo = folder / "fifo"
+    os.mkfifo(fifo)
+    places["@fifo@"] = str(fifo)
+    outside = folder / "outside.yaml"
+    outside.write_text("name: outside\n", encoding="utf-8")
+    places["@traversal@"] = "../" * 12 + str(outside.resolve()).lstrip("/")
+    writer = subprocess.Popen(["sh", "-c", 'while :; do printf "name: fifo\\n" > "$0"; done',
+                               str(fifo)])
+    try:
+        yield places
+    finally:
+        writer.kill()
+        writer.wait()
+
+
+def put_special_files(text: str, places: dict[str, str]) -> str:
+    """``text`` with every placeholder of :data:`SPECIAL_WORDS` replaced by its path."""
+    for word, path in places.items():
+        text = text.replace(word, path)
+    return text
+
+
 NUMBERS: tuple[object, ...] = (
     0, -0.0, -1, 1, 0.5, 1e-3, 7, 100, 1e308, -1e308, 5e-324, 1.7976931348623157e308, 10**29,
     -(10**29), 2**63, 2**64 + 1, 1e30, 1e-30, 3.0e-31, float("nan"), float("inf"), float("-inf"),
@@ -116,9 +162,9 @@ WORDS = ("", " ", "\t", "worst", "paper", "strict", "rss", "sum", "bound", "typ"
          "unstated", "sigma", "allan_minimum", "density_one_sided", "average_std", "fitted",
          "limit", "single-axis", "three-axis", "atan2", "arcsin-arccos", "ramp", "step", "imu",
          "gyro", "accelerometer", "MEMS", "catalogue:honeywell-hg9900", "catalogue:nope",
-         "../" * 12 + "etc/passwd", "/dev/null", "/dev/zero", "-", "*", "**", "datasheets/*.yaml",
+         "@traversal@", "@null-device@", "@zero-device@", "@fifo@", "-", "*", "**", "datasheets/*.yaml",
          "datasheets/**/*.yaml", "[", "{", "%", "\\", "\x7f", "{{ 7*7 }}", "{% raw %}",
-         "<script>alert(1)</script>", "\\input{/etc/passwd}", "$(id)", "' OR 1=1 --",
+         "<script>alert(1)</script>", "\\input{@traversal@}", "$(id)", "' OR 1=1 --",
          "3 arcmin * sec(latitude)", "0.75 deg * sec(latitude) * sec(latitude)",
          "1 deg*sec(latitude)", "cos(latitude)", "10**10**10 deg", "1 deg**(9**9**9)",
          "9**9**9 deg", "1e400 deg/h", "nan deg/h", "inf arcmin", "-inf s", "(" * 100,
@@ -709,8 +755,10 @@ def _child(argv: list[str], out_path: str, err_path: str, tmp: str, alarm: int, 
         signal.signal(signal.SIGINT, signal.SIG_DFL)
         resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
         resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
-        null = os.open(os.devnull, os.O_RDONLY)
-        os.dup2(null, 0)
+        empty, unused = os.pipe()  # stdin at its end of file (not the machine's /dev/null)
+        os.close(unused)
+        os.dup2(empty, 0)
+        os.close(empty)
         for fd, path in ((1, out_path), (2, err_path)):
             target = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
             os.dup2(target, fd)
@@ -903,7 +951,8 @@ def run_case(case: int, seed: int, commands: Sequence[str], stats: Stats, keep: 
     source = rng.choice(DATASHEETS if kind == "datasheet" else SPECS)
     original = source.read_text(encoding="utf-8")
     failures: list[Failure] = []
-    with tempfile.TemporaryDirectory(prefix=f"gyroreq-fuzz-{case}-") as tmp:
+    with tempfile.TemporaryDirectory(prefix=f"gyroreq-fuzz-{case}-") as tmp, \
+            special_files(Path(tmp)) as places:
         work = Path(tmp)
         (work / "in").mkdir()
         (work / "in" / "datasheets").symlink_to(ROOT / "specs" / "datasheets")  # for candidates: lists
@@ -913,14 +962,19 @@ def run_case(case: int, seed: int, commands: Sequence[str], stats: Stats, keep: 
             invocations, step = set_invocations(rng, source, work / "out", commands, long_values)
             steps, data = [step], original.encode("utf-8")
             mutant_path = source
+            for inv in invocations:
+                inv.argv = [put_special_files(a, places) for a in inv.argv]
         else:
             mutant = mutate(rng, original)
             steps, data, long_values = mutant.steps, mutant.data, mutant.long_values
+            for word, path in places.items():
+                data = data.replace(word.encode("utf-8"), path.encode("utf-8"))
             mutant_path.write_bytes(data)
             if kind == "datasheet":
                 invocations = datasheet_invocations(rng, mutant_path, work / "out", commands)
             else:
                 invocations = spec_invocations(rng, mutant_path, source, work / "out", commands)
+        long_values = [put_special_files(v, places) for v in long_values]
         stats.cases[kind] += 1
         for inv in invocations:
             code, stdout, stderr = run_child(inv.argv, inv.out_dir, alarm)
