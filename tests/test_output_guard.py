@@ -115,3 +115,66 @@ def test_other_outputs_still_work_and_the_record_is_per_command(compare_folder, 
     target = compare_folder / "datasheets" / "sensonor-stim300.yaml"
     assert main(["example", "cyclone4", "-o", str(target)]) == 0
     assert "Cyclone-4" in target.read_text(encoding="utf-8")
+
+
+# --------------------------------------------------------------------------- devices and FIFOs
+# Every output option of allan aims at the test's own device node or FIFO (never the machine's
+# /dev/null): the node stays what it was, the FIFO's reader gets the whole output.
+
+ALLAN_OUTPUTS = [("-o", b"# A datasheet measured"), ("--html", b"<!DOCTYPE html>"),
+                 ("--png", b"\x89PNG\r\n\x1a\n")]
+
+
+@pytest.fixture
+def allan_log(tmp_path: Path) -> Path:
+    pytest.importorskip("allantools")
+    log = tmp_path / "gyro.csv"
+    np.savetxt(log, np.random.default_rng(0).normal(0, 1e-3, size=(4096, 1)))
+    return log
+
+
+@pytest.mark.parametrize(("option", "start"), ALLAN_OUTPUTS, ids=[o for o, _ in ALLAN_OUTPUTS])
+def test_allan_output_to_a_device_leaves_the_device(tmp_path, allan_log, option, start, capsys):
+    """Before: allan renamed a regular file over the node (as root, -o /dev/null replaced the
+    machine's /dev/null)."""
+    import os
+    import stat
+
+    from conftest import own_null_device
+
+    node = own_null_device(tmp_path)
+    before = os.stat(node)
+    assert main(["allan", str(allan_log), "--rate", "10", "--unit", "deg/s", option,
+                 str(node)]) == 0
+    after = os.stat(node)
+    assert stat.S_ISCHR(after.st_mode) and after.st_rdev == before.st_rdev
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["gyro.csv", "null"]  # no temporary
+    if option != "-o":  # the datasheet went to stdout
+        assert capsys.readouterr().out.startswith("# A datasheet measured")
+
+
+@pytest.mark.parametrize(("option", "start"), ALLAN_OUTPUTS, ids=[o for o, _ in ALLAN_OUTPUTS])
+def test_allan_output_into_a_fifo_is_written_through(tmp_path, allan_log, option, start):
+    import os
+    import stat
+    import threading
+
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    received: list[bytes] = []
+    reader = threading.Thread(target=lambda: received.append(fifo.read_bytes()), daemon=True)
+    reader.start()
+    others = {"-o": tmp_path / "sheet.yaml", "--html": tmp_path / "page.html",
+              "--png": tmp_path / "plot.png"}
+    argv = ["allan", str(allan_log), "--rate", "10", "--unit", "deg/s", option, str(fifo)]
+    for other, path in others.items():  # the other outputs beside it, as regular files
+        if other != option:
+            argv += [other, str(path)]
+    assert main(argv) == 0
+    reader.join(timeout=60)
+    assert not reader.is_alive()
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode)
+    assert received and received[0].startswith(start)
+    for other, path in others.items():
+        if other != option:
+            assert path.is_file() and path.stat().st_size > 0
