@@ -30,8 +30,10 @@ the Monte Carlo SD (an interval that is right, not merely wide).
 
 from __future__ import annotations
 
+import html
 import importlib.util
 import math
+import re
 import sys
 from pathlib import Path
 
@@ -154,7 +156,7 @@ def main_log(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def main_analysis(main_log: Path):
     if not HAVE_ALLANTOOLS:  # module fixtures come before the autouse skip
         pytest.skip("allantools is not installed (the 'allan' extra)")
-    return analyse_log(main_log, FS)
+    return analyse_log(main_log, FS, unit="deg/s")
 
 
 @pytest.fixture(scope="module")
@@ -169,10 +171,10 @@ def main_cli(main_log: Path) -> dict[str, Path]:
         pytest.skip("allantools is not installed (the 'allan' extra)")
     out = main_log.parent
     files = {"yaml": out / "gyro.yaml", "html": out / "gyro.html", "png": out / "gyro.png"}
-    rc = main(["allan", str(main_log), "--rate", str(FS), "-o", str(files["yaml"]),
+    rc = main(["allan", str(main_log), "--rate", str(FS), "--unit", "deg/s", "-o", str(files["yaml"]),
                "--html", str(files["html"]), "--png", str(files["png"]), "--date", "2024-01-02",
                "--mask", str(ROOT / "specs" / "balanced.yaml")])
-    assert rc == 0
+    assert rc == 1  # a 0.3 deg/h gyro against navigation-grade tolerances: the mask is not met
     return files
 
 
@@ -219,7 +221,7 @@ def test_increment_log_recovers_q(tmp_path):
     angle = np.concatenate([[0.0], np.cumsum(rate) / fs]) + rng.standard_normal(n + 1) * q
     path = tmp_path / "increments.csv"
     np.savetxt(path, np.diff(angle) / DEG, fmt="%.12e")
-    analysis = analyse_log(path, fs, kind="increment")
+    analysis = analyse_log(path, fs, kind="increment", unit="deg")
     fit = analysis.fits["x"]
     exact = theory_avar(fit.curve.tau, fs, Q=q, tc_min=0.03, **true)
     truth = effective(fit.curve, exact)
@@ -227,7 +229,8 @@ def test_increment_log_recovers_q(tmp_path):
     for name in ("Q", "N", "B"):
         lo, hi = fit.coefficients[name].interval(THREE_SIGMA)
         assert lo <= truth[name] <= hi, (name, lo, truth[name], hi)
-    document = yaml.safe_load(_cli_yaml(tmp_path, path, "--rate", "100", "--kind", "increment"))
+    document = yaml.safe_load(_cli_yaml(tmp_path, path, "--rate", "100", "--kind", "increment",
+                                       "--unit", "deg"))
     q_entry = document["sensors"]["gyro"]["quantization"]
     assert q_entry["unit"] == "arcsec" and q_entry["value"] == pytest.approx(2.0, rel=0.01)
     assert q_entry["kind"] == "allan_q" and q_entry["statistic"] == "fitted"
@@ -249,7 +252,7 @@ def test_increments_and_rates_give_the_same_adev():
 
 
 def test_overbound_dominates_the_measured_adev(main_log):
-    analysis = analyse_log(main_log, FS, overbound=True)
+    analysis = analyse_log(main_log, FS, unit="deg/s", overbound=True)
     fit = analysis.fits["x"]
     tau = fit.curve.tau[fit.used]
     measured = fit.curve.adev[fit.used]
@@ -257,7 +260,7 @@ def test_overbound_dominates_the_measured_adev(main_log):
     assert fit.overbound >= 1
     assert ratio.min() == pytest.approx(1.0, rel=1e-9) or fit.overbound == 1
     assert np.all(ratio >= 1 - 1e-9)
-    plain = analyse_log(main_log, FS).fits["x"]
+    plain = analyse_log(main_log, FS, unit="deg/s").fits["x"]
     for name in ("N", "B", "K"):
         assert fit.coefficients[name].value == pytest.approx(
             plain.coefficients[name].value * fit.overbound, rel=1e-12)
@@ -332,6 +335,127 @@ def test_mask_is_the_allocated_tolerances():
                                + mask.values.get("K", 0.0) ** 2 * tau / 3)
 
 
+# --------------------------------------------------------------------------- the mask's verdict
+
+BALANCED = ROOT / "specs" / "balanced.yaml"
+
+
+def balanced_tolerances() -> dict[str, float]:
+    """balanced.yaml's 1σ tolerances of N (deg/√h) and B (deg/h), from the allocation."""
+    spec = load_spec(BALANCED)
+    tol = {t.id: t.tolerance_si / spec.requirement.sigma for t in compute_allocation(spec).terms}
+    return {"N": tol["gyro.random_walk"] / ARW, "B": tol["gyro.in_run_bias"] / DEG_H}
+
+
+def _white_log(tmp_path: Path, walk_deg_rt_h: float, n: int, name: str) -> Path:
+    path = tmp_path / name
+    np.save(path, synthetic_rate(n, 10.0, N=walk_deg_rt_h * ARW, B=0.0, K=0.0, seed=5))
+    return path
+
+
+def _mask_run(tmp_path: Path, log: Path, spec: Path, capsys) -> tuple[int, str, dict]:
+    out = tmp_path / f"{log.stem}.yaml"
+    code = main(["allan", str(log), "--rate", "10", "--unit", "rad/s", "--mask", str(spec),
+                 "-o", str(out), "--html", str(tmp_path / f"{log.stem}.html")])
+    return code, one_line(capsys), yaml.safe_load(out.read_text(encoding="utf-8"))
+
+
+NUMBER = r"([0-9.]+(?:e-?\d+)?)"
+
+
+def test_mask_not_met_is_one_line_exit_1_and_in_the_datasheet(tmp_path, capsys):
+    """White rate noise at 3 times balanced.yaml's N tolerance. Sampling error: over 5 seeds of
+    such logs N̂/N was 0.976-1.000 (SD of N̂ about 0.2 % at 2^14 samples): 3× is hundreds of SDs
+    from the tolerance, so "not met" is no matter of chance. (B is not resolved by a white
+    log this short, so the line may name it too: not asserted.)
+
+    Before: --mask only drew the mask; the command exited 0 and printed nothing."""
+    tol = balanced_tolerances()
+    log = _white_log(tmp_path, 3 * tol["N"], 2 ** 14, "noisy.npy")
+    code, line, doc = _mask_run(tmp_path, log, BALANCED, capsys)
+    assert code == 1
+    assert line.startswith(f"gyroreq: mask {BALANCED}: not met — N ")
+    assert line.endswith("(the fitted values against the spec's 1σ tolerances)")
+    found = re.search(rf"N {NUMBER} °/√h > {NUMBER} °/√h", line)
+    assert found, line
+    fitted, limit = float(found[1]), float(found[2])
+    assert limit == pytest.approx(tol["N"], rel=5e-3)  # 3 significant digits
+    assert fitted == pytest.approx(3 * tol["N"], rel=0.03)
+    walk = doc["sensors"]["gyro"]["random_walk"]["value"]
+    assert fitted == pytest.approx(walk, rel=5e-3)
+    record = doc["mask"]
+    assert record["verdict"] == "not_met" and record["spec"] == str(BALANCED)
+    assert record["statement"] == line.removeprefix("gyroreq: ")
+    term = record["terms"]["gyro.random_walk"]
+    assert term == {"coefficient": "N", "fitted": walk, "axis": "x",
+                    "tolerance": pytest.approx(tol["N"], rel=1e-3), "unit": "deg/sqrt(h)",
+                    "verdict": "not_met"}
+    sheet = load_datasheet(tmp_path / "noisy.yaml")  # the loader reads the field back
+    assert sheet.mask is not None and sheet.mask.verdict == "not_met"
+    loaded = sheet.mask.terms["gyro.random_walk"]
+    assert loaded.verdict == "not_met" and loaded.fitted == walk
+    assert loaded.tolerance_si == pytest.approx(tol["N"] * ARW, rel=1e-3)
+    page = (tmp_path / "noisy.html").read_text(encoding="utf-8")
+    assert html.escape(record["statement"]) in page
+
+
+def test_mask_met_is_exit_0(tmp_path, capsys):
+    """White rate noise at a third of the N tolerance, 2^16 samples. Over 5 seeds N̂/tolerance
+    was 0.328-0.333 and B was not detected, its upper limit (ĉ + 2 SD) 0.187-0.189 of the B
+    tolerance: both verdicts five times or more inside their thresholds."""
+    tol = balanced_tolerances()
+    log = _white_log(tmp_path, tol["N"] / 3, 2 ** 16, "quiet.npy")
+    code, line, doc = _mask_run(tmp_path, log, BALANCED, capsys)
+    assert code == 0
+    assert line.startswith(f"gyroreq: mask {BALANCED}: met — N ")
+    found = re.search(rf"N {NUMBER} °/√h ≤ {NUMBER} °/√h, B not detected \(upper limit "
+                      rf"{NUMBER} °/h ≤ {NUMBER} °/h\)", line)
+    assert found, line
+    assert float(found[2]) == pytest.approx(tol["N"], rel=5e-3)
+    assert float(found[4]) == pytest.approx(tol["B"], rel=5e-3)
+    assert float(found[1]) == pytest.approx(tol["N"] / 3, rel=0.03)
+    assert doc["mask"]["verdict"] == "met"
+    assert doc["mask"]["terms"]["gyro.in_run_bias"]["verdict"] == "met"
+    assert "fitted" not in doc["mask"]["terms"]["gyro.in_run_bias"]
+    assert load_datasheet(tmp_path / "quiet.yaml").mask.verdict == "met"
+
+
+def test_an_undetected_term_is_judged_by_its_upper_limit(tmp_path):
+    """K is not detected in a white log: met when its upper limit is under the tolerance,
+    not assessed (the log cannot tell) when above it."""
+    from gyroreq.analyses.allan import AllanMask, judge_mask, mask_statement
+
+    analysis = analyse_log(_white_log(tmp_path, 0.01, 2 ** 12, "w.npy"), 10.0, unit="rad/s")
+    k = analysis.fits["x"].coefficients["K"]
+    assert not k.present and k.high > 0
+    for tolerance, verdict in ((2 * k.high, "met"), (k.high / 2, "not_assessed")):
+        judged = judge_mask(analysis, AllanMask("s.yaml", "s", 1.0, {"K": tolerance}))
+        assert judged.verdict == verdict and judged.terms[0].upper == k.high
+    # a mask with nothing to judge is not a pass either
+    nothing = judge_mask(analysis, AllanMask("s.yaml", "s", 1.0, {}))
+    assert nothing.verdict == "not_assessed"
+    assert mask_statement(nothing, analysis) == ("mask s.yaml: not assessed — the spec allocates "
+                                                 "none of N, B, K")
+
+
+@pytest.mark.parametrize(("edit", "field"), [
+    (lambda m: m.update(verdict="met"), "mask.verdict"),
+    (lambda m: m["terms"]["gyro.random_walk"].update(verdict="met"),
+     "mask.terms.gyro.random_walk.verdict"),
+    (lambda m: m["terms"]["gyro.random_walk"].update(tolerance=1.0), "mask.terms.gyro.random_walk.verdict"),
+    (lambda m: m["terms"].update({"accel.in_run_bias": m["terms"].pop("gyro.random_walk")}),
+     "mask.terms.accel.in_run_bias"),
+])
+def test_the_loader_refuses_a_mask_verdict_its_numbers_contradict(main_cli, edit, field):
+    from gyroreq.errors import InputError
+
+    doc = yaml.safe_load(main_cli["yaml"].read_text(encoding="utf-8"))
+    edit(doc["mask"])
+    with pytest.raises(InputError) as err:
+        load_datasheet(doc, file="edited.yaml")
+    assert err.value.field == field, str(err.value)
+
+
 def _cli_yaml(tmp_path: Path, log: Path, *args: str) -> str:
     out = tmp_path / f"{log.stem}-{len(list(tmp_path.iterdir()))}.yaml"
     assert main(["allan", str(log), *args, "-o", str(out)]) == 0
@@ -345,7 +469,7 @@ def test_three_axes_with_a_header_take_the_worst_axis(tmp_path):
             for i, (a, v) in enumerate(noise.items())}
     path = tmp_path / "imu.csv"
     with open(path, "w", encoding="utf-8") as fh:  # columns out of order: read by name
-        fh.write("gyro_z,gyro_x,gyro_y\n")
+        fh.write("gyro_z [deg/s],gyro_x [deg/s],gyro_y [deg/s]\n")  # the unit from the header
         np.savetxt(fh, np.column_stack([cols["z"], cols["x"], cols["y"]]), delimiter=",", fmt="%.10e")
     doc = yaml.safe_load(_cli_yaml(tmp_path, path, "--rate", "10", "--grade", "industrial"))
     walk = doc["sensors"]["gyro"]["random_walk"]
@@ -385,6 +509,9 @@ def _rows(n: int, cols: int = 1, seed: int = 0) -> str:
     return "\n".join(",".join(f"{v:.6f}" for v in row) for row in data) + "\n"
 
 
+DEG_S = ("--unit", "deg/s")
+
+
 def _bad_logs(tmp: Path) -> dict[str, tuple[list[str], str, str | None]]:
     """case → (argv after 'allan', file named in the message, field in the message)."""
     ok = _write(tmp / "ok.csv", _rows(500))
@@ -405,29 +532,46 @@ def _bad_logs(tmp: Path) -> dict[str, tuple[list[str], str, str | None]]:
     empty = _write(tmp / "empty.csv", "")
     folder = tmp / "folder"
     folder.mkdir()
+    npy = tmp / "rates.npy"
+    np.save(npy, np.random.default_rng(1).standard_normal(500))
+    rad = _write(tmp / "rad.csv", "gyro_x [rad/s]\n" + _rows(500))
+    mixed = _write(tmp / "mixed.csv", "x [rad/s],y [deg/s],z [rad/s]\n" + _rows(500, 3))
+    partly = _write(tmp / "partly.csv", "x [rad/s],y,z [rad/s]\n" + _rows(500, 3))
+    length = _write(tmp / "length.csv", "x [m/s]\n" + _rows(500))
     return {
-        "missing": ([str(tmp / "nope.csv"), "--rate", "10"], "nope.csv", "LOG"),
-        "directory": ([str(folder), "--rate", "10"], "folder", "LOG"),
-        "empty": ([str(empty), "--rate", "10"], "empty.csv", "samples"),
-        "two columns": ([str(two), "--rate", "10"], "two.csv", "columns"),
-        "transposed npy": ([str(wide), "--rate", "10"], "wide.npy", "columns"),
-        "rate zero": ([str(ok), "--rate", "0"], None, "--rate"),
-        "rate negative": ([str(ok), "--rate", "-5"], None, "--rate"),
-        "too few samples": ([str(short), "--rate", "10"], "short.csv", "samples"),
-        "nan": ([str(nan), "--rate", "10"], "nan.csv:6", "column y"),  # header + 5th row
-        "not a number": ([str(word), "--rate", "10"], "word.csv:10", "column x"),
-        "ragged": ([str(ragged), "--rate", "10"], "ragged.csv:21", "columns"),
-        "constant": ([str(const), "--rate", "10"], "const.csv", "column x"),
-        "axis of a single column": ([str(ok), "--rate", "10", "--axis", "y"], "ok.csv", "--axis"),
+        "no unit": ([str(ok), "--rate", "10"], "ok.csv", "--unit is required ("),
+        "npy without a unit": ([str(npy), "--rate", "10"], "rates.npy", "--unit is required ("),
+        "--unit against the header": ([str(rad), "--rate", "10", *DEG_S], "rad.csv",
+                                      "--unit: 'deg/s' disagrees with the unit the header states"),
+        "columns of two units": ([str(mixed), "--rate", "10"], "mixed.csv", "column y"),
+        "a column without a unit": ([str(partly), "--rate", "10"], "partly.csv",
+                                    "column y: states no unit while column x states 'rad/s'"),
+        "header unit of another dimension": ([str(length), "--rate", "10"], "length.csv",
+                                             "column x"),
+        "missing": ([str(tmp / "nope.csv"), "--rate", "10", *DEG_S], "nope.csv", "LOG"),
+        "directory": ([str(folder), "--rate", "10", *DEG_S], "folder", "LOG"),
+        "empty": ([str(empty), "--rate", "10", *DEG_S], "empty.csv", "samples"),
+        "two columns": ([str(two), "--rate", "10", *DEG_S], "two.csv", "columns"),
+        "transposed npy": ([str(wide), "--rate", "10", *DEG_S], "wide.npy", "columns"),
+        "rate zero": ([str(ok), "--rate", "0", *DEG_S], None, "--rate"),
+        "rate negative": ([str(ok), "--rate", "-5", *DEG_S], None, "--rate"),
+        "too few samples": ([str(short), "--rate", "10", *DEG_S], "short.csv", "samples"),
+        "nan": ([str(nan), "--rate", "10", *DEG_S], "nan.csv:6", "column y"),  # header + 5th row
+        "not a number": ([str(word), "--rate", "10", *DEG_S], "word.csv:10", "column x"),
+        "ragged": ([str(ragged), "--rate", "10", *DEG_S], "ragged.csv:21", "columns"),
+        "constant": ([str(const), "--rate", "10", *DEG_S], "const.csv", "column x"),
+        "axis of a single column": ([str(ok), "--rate", "10", *DEG_S, "--axis", "y"], "ok.csv", "--axis"),
         "unit of another dimension": ([str(ok), "--rate", "10", "--unit", "m/s"], None, "--unit"),
-        "fit range too short": ([str(ok), "--rate", "10", "--tau-min", "1 s", "--tau-max", "4 s"],
+        "fit range too short": ([str(ok), "--rate", "10", *DEG_S, "--tau-min", "1 s", "--tau-max", "4 s"],
                                 "ok.csv", "--tau-min"),
-        "fit range not a time": ([str(ok), "--rate", "10", "--tau-min", "1 m"], None, "--tau-min"),
+        "fit range not a time": ([str(ok), "--rate", "10", *DEG_S, "--tau-min", "1 m"], None, "--tau-min"),
     }
 
 
-CASES = ["missing", "directory", "empty", "two columns", "transposed npy", "rate zero",
-         "rate negative", "too few samples", "nan", "not a number", "ragged", "constant",
+CASES = ["no unit", "npy without a unit", "--unit against the header", "columns of two units",
+         "a column without a unit", "header unit of another dimension", "missing", "directory",
+         "empty", "two columns", "transposed npy", "rate zero", "rate negative",
+         "too few samples", "nan", "not a number", "ragged", "constant",
          "axis of a single column", "unit of another dimension", "fit range too short",
          "fit range not a time"]
 
@@ -447,11 +591,56 @@ def test_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path, capsys, case)
     assert not list(tmp_path.glob(".*.tmp"))
 
 
+def test_the_unit_is_required_and_named_in_one_line(tmp_path, capsys):
+    """Before: without --unit the samples were taken as deg/s; a log in rad/s (ROS, Kalibr)
+    gave N, B, K 57.3 times too small, silently."""
+    log = _write(tmp_path / "ros.csv", _rows(500))
+    assert main(["allan", str(log), "--rate", "10", "-o", str(tmp_path / "out.yaml")]) == 2
+    line = one_line(capsys)
+    assert line.startswith(f"gyroreq: {log}: --unit is required (") and "rad/s" in line
+    assert not (tmp_path / "out.yaml").exists()
+
+
+def test_the_unit_is_read_from_the_header(tmp_path):
+    """A log in rad/s whose header says so: N is recovered in deg/√h without --unit, and the
+    same log with the unit in --unit gives the same datasheet numbers.
+
+    White rate noise only, so the generator's N is exactly its nominal one (the Allan variance
+    is N²/τ, :func:`theory_avar`); the truth must lie in the fit's 99.73 % interval (the
+    intervals' coverage is the Monte Carlo of the module docstring). Read as deg/s, as the
+    command did before, N would be 57.3 times smaller: far outside.
+    """
+    fs, n, walk = 10.0, 2 ** 15, 0.1 * ARW
+    rate = synthetic_rate(n, fs, N=walk, B=0.0, K=0.0, seed=21)
+    with_header = tmp_path / "imu.csv"
+    with open(with_header, "w", encoding="utf-8") as fh:
+        fh.write("# rad/s, from a ROS bag\ngyro_x [rad/s]\n")
+        np.savetxt(fh, rate, fmt="%.12e")
+    analysis = analyse_log(with_header, fs)
+    assert analysis.unit == "rad/s" and analysis.unit_source == "the header"
+    lo, hi = analysis.fits["x"].coefficients["N"].interval(THREE_SIGMA)
+    assert lo <= walk <= hi, (lo, walk, hi)
+    header_doc = yaml.safe_load(_cli_yaml(tmp_path, with_header, "--rate", "10", "--date", "2024-01-02"))
+    plain = tmp_path / "plain.csv"
+    np.savetxt(plain, rate, fmt="%.12e")
+    given_doc = yaml.safe_load(_cli_yaml(tmp_path, plain, "--rate", "10", "--unit", "rad/s",
+                                         "--date", "2024-01-02"))
+    for term in ("random_walk",):
+        assert header_doc["sensors"]["gyro"][term]["value"] == given_doc["sensors"]["gyro"][term]["value"]
+    assert header_doc["sensors"]["gyro"]["random_walk"]["value"] == pytest.approx(0.1, rel=0.05)
+    assert "in rad/s (the unit stated in the log's header)" in header_doc["notes"]
+    assert "in rad/s (the unit given by --unit)" in given_doc["notes"]
+    # --unit may repeat the header's unit in another spelling
+    same = yaml.safe_load(_cli_yaml(tmp_path, with_header, "--rate", "10", "--unit", "rad / s"))
+    walk = given_doc["sensors"]["gyro"]["random_walk"]["value"]
+    assert same["sensors"]["gyro"]["random_walk"]["value"] == walk
+
+
 def test_missing_allantools_names_the_extra(tmp_path, capsys, monkeypatch):
     log = _write(tmp_path / "ok.csv", _rows(500))
     monkeypatch.setitem(sys.modules, "allantools", None)  # import allantools → ImportError
     out = tmp_path / "out.yaml"
-    assert main(["allan", str(log), "--rate", "10", "-o", str(out)]) == 2
+    assert main(["allan", str(log), "--rate", "10", "--unit", "deg/s", "-o", str(out)]) == 2
     line = one_line(capsys)
     assert "allantools" in line and "gyroreq[allan]" in line
     assert not out.exists()
@@ -463,7 +652,7 @@ def test_missing_allantools_names_the_extra(tmp_path, capsys, monkeypatch):
 def test_bad_output_names_fail_before_any_work(tmp_path, capsys, option, name, expected):
     log = _write(tmp_path / "ok.csv", _rows(500))
     keep = tmp_path / "keep.yaml"
-    argv = ["allan", str(log), "--rate", "10", option, str(tmp_path / name)]
+    argv = ["allan", str(log), "--rate", "10", "--unit", "deg/s", option, str(tmp_path / name)]
     if option != "-o":
         argv += ["-o", str(keep)]
     assert main(argv) == 2
@@ -475,7 +664,7 @@ def test_bad_output_names_fail_before_any_work(tmp_path, capsys, option, name, e
 def test_output_onto_the_log_is_refused(tmp_path, capsys):
     log = _write(tmp_path / "ok.yaml", _rows(500))  # a log named .yaml: -o must not replace it
     before = log.read_text()
-    assert main(["allan", str(log), "--rate", "10", "-o", str(log)]) == 2
+    assert main(["allan", str(log), "--rate", "10", "--unit", "deg/s", "-o", str(log)]) == 2
     assert "LOG" in one_line(capsys)
     assert log.read_text() == before
 

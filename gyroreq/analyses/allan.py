@@ -208,11 +208,14 @@ class Log:
     axes: tuple[str, ...]
     """The axis of each column (``("x",)`` for a single column)."""
     names: tuple[str, ...]
-    """The header's column names (or ``column 1`` …)."""
+    """The header's column names, without their units (or ``column 1`` …)."""
     header: bool
     sha256: str
     first_line: int
     """1-based line of the first sample (CSV), 0 for ``.npy``."""
+    units: tuple[str | None, ...] = ()
+    """The unit each column's header cell states (``gyro_x [rad/s]``: :func:`header_unit`),
+    None where it states none; empty without a header."""
 
     @property
     def n_samples(self) -> int:
@@ -259,10 +262,12 @@ def read_log(path: str | os.PathLike[str]) -> Log:
                 if ncols > 3 and data.shape[0] in (1, 3) else "")
         raise InputError(f"{ncols} columns; expected 1 (one axis) or 3 (x, y, z){hint}", file=name,
                          field="columns", line=first or None)
-    columns = tuple(names) if names else tuple(f"column {i + 1}" for i in range(ncols))
+    cells = [header_unit(n) for n in names] if names else []
+    columns = (tuple(n for n, _ in cells) if names
+               else tuple(f"column {i + 1}" for i in range(ncols)))
     axes = _axes_of(columns) if header else AXES[:ncols]
     log = Log(file=name, data=data, axes=axes, names=columns, header=header, sha256=digest,
-              first_line=first)
+              first_line=first, units=tuple(u for _, u in cells))
     if log.n_samples < MIN_SAMPLES:
         raise InputError(f"{log.n_samples} samples; the fit needs at least {MIN_SAMPLES} "
                          f"({MIN_FIT_TAUS} octave τ values up to a quarter of the record for "
@@ -270,6 +275,18 @@ def read_log(path: str | os.PathLike[str]) -> Log:
     for axis in log.axes:
         _check_finite(log, axis)
     return log
+
+
+_HEADER_UNIT = re.compile(r"^(?P<name>.*?)\s*\[(?P<unit>[^\[\]]*)\]\s*$")
+
+
+def header_unit(cell: str) -> tuple[str, str | None]:
+    """A header cell split into its name and the unit it states in brackets at its end:
+    ``gyro_x [rad/s]`` → ``("gyro_x", "rad/s")``; ``gyro_x`` → ``("gyro_x", None)``."""
+    found = _HEADER_UNIT.match(cell)
+    if found is None or not found["name"].strip():
+        return cell, None
+    return found["name"].strip(), found["unit"].strip() or None
 
 
 def _axes_of(names: Sequence[str]) -> tuple[str, ...]:
@@ -331,6 +348,7 @@ def _read_npy(name: str) -> np.ndarray:
 
 
 _DELIMITERS = (",", ";", "\t")
+_HEADER_CELL = re.compile(r"\S+(?:\s*\[[^\[\]]*\])?")
 
 
 def _read_text(name: str) -> tuple[np.ndarray, list[str] | None, bool, int]:
@@ -348,6 +366,8 @@ def _read_text(name: str) -> tuple[np.ndarray, list[str] | None, bool, int]:
     delimiter = next((d for d in _DELIMITERS if d in text1), None)
     cells = _split(text1, delimiter)
     header = not all(_is_number(c) for c in cells)
+    if header and delimiter is None:  # a unit in brackets stays with its name: "gyro_x [rad/s]"
+        cells = _HEADER_CELL.findall(text1)
     names = [c.strip().strip('"').strip("'") for c in cells] if header else None
     first = rest[0][0] if header and rest else (line1 if not header else 0)
     if header and not rest:
@@ -800,6 +820,8 @@ class AllanAnalysis:
     overbound: bool
     tau_min: float | None = None
     tau_max: float | None = None
+    unit_source: str = "--unit"
+    """Who states :attr:`unit`: ``"the header"`` or ``"--unit"`` (:func:`log_unit`)."""
 
     @property
     def record_s(self) -> float:
@@ -833,21 +855,16 @@ def analyse_log(path: str | os.PathLike[str], rate_hz: float, *, kind: str = "ra
     if sensor not in SENSORS:
         raise InputError(f"expected gyro or accel, got {sensor!r}", field="--sensor")
     family = SENSORS[sensor]
-    unit = unit or (family.rate_unit if kind == "rate" else family.increment_unit)
-    dimension = family.unit_dimension(kind)
-    try:
-        factor = si_factor(unit, dimension)
-    except ValueError as exc:
-        raise InputError(f"{' '.join(str(exc).split())}; expected the unit of the "
-                         f"{'rate' if kind == 'rate' else 'increment'} samples, e.g. "
-                         f"{family.rate_unit if kind == 'rate' else family.increment_unit}",
-                         field="--unit") from None
+    if unit is not None:
+        unit_factor(unit, family, kind, field="--unit")  # refused before the log is read
     for value, option in ((tau_min, "--tau-min"), (tau_max, "--tau-max")):
         if value is not None and not (math.isfinite(value) and value > 0):
             raise InputError(f"expected a positive time, got {value:g} s", field=option)
     if tau_min is not None and tau_max is not None and tau_max <= tau_min:
         raise InputError("expected --tau-max above --tau-min", field="--tau-max")
     log = read_log(path)
+    unit, unit_source = log_unit(log, unit, family, kind)
+    factor = unit_factor(unit, family, kind, field="--unit")
     if axis == "all":
         axes = log.axes
     elif axis in log.axes:
@@ -869,7 +886,66 @@ def analyse_log(path: str | os.PathLike[str], rate_hz: float, *, kind: str = "ra
             hint = " (--tau-min, --tau-max)" if tau_min is not None or tau_max is not None else ""
             raise InputError(f"{err}{hint}", file=log.file, field=log.field(name)) from None
     return AllanAnalysis(log=log, sensor=family, kind=kind, unit=unit, rate_hz=float(rate_hz),
-                         fits=fits, overbound=overbound, tau_min=tau_min, tau_max=tau_max)
+                         fits=fits, overbound=overbound, tau_min=tau_min, tau_max=tau_max,
+                         unit_source=unit_source)
+
+
+def unit_factor(unit: str, family: Sensor, kind: str, *, field: str,
+                file: str | None = None) -> float:
+    """SI per ``unit`` of the samples (a rate, or an increment for ``kind="increment"``);
+    a unit of another dimension is an :class:`InputError` naming ``field``."""
+    try:
+        return si_factor(unit, family.unit_dimension(kind))
+    except ValueError as exc:
+        example = family.rate_unit if kind == "rate" else family.increment_unit
+        raise InputError(f"{' '.join(str(exc).split())}; expected the unit of the "
+                         f"{'rate' if kind == 'rate' else 'increment'} samples, e.g. {example}",
+                         file=file, field=field) from None
+
+
+def log_unit(log: Log, unit: str | None, family: Sensor, kind: str) -> tuple[str, str]:
+    """The unit of the log's samples and who states it (``"the header"`` or ``"--unit"``).
+
+    The unit is never assumed: a rate in rad/s read as deg/s is 57.3 times too small. It is
+    the one every column's header cell states in brackets (``gyro_x [rad/s]``:
+    :func:`header_unit`), or ``unit`` (``--unit``); when both are there they must agree.
+    Each of these is an :class:`InputError` naming the log: neither is given; some columns
+    state a unit and others none; two columns state different ones; ``--unit`` disagrees
+    with the header.
+    """
+    stated = [(i, u) for i, u in enumerate(log.units) if u is not None]
+    example = family.rate_unit if kind == "rate" else family.increment_unit
+    if not stated:
+        if unit is None:
+            other = "rad/s" if kind == "rate" else "rad"
+            if family.group == "accel":
+                other = "g" if kind == "rate" else "ft/s"
+            raise InputError(
+                f"--unit is required (the log does not state the unit of its samples: give "
+                f"e.g. --unit {example} or --unit {other}, or state it in the header, e.g. "
+                f"'{'gyro' if family.group == 'gyro' else 'accel'}_x [{example}]')", file=log.file)
+        return unit, "--unit"
+    first, first_unit = stated[0]
+    column = log.field(log.axes[first])
+    missing = [i for i in range(len(log.names)) if log.units[i] is None]
+    if missing:
+        raise InputError(f"states no unit while {column} states {first_unit!r}; expected a unit "
+                         f"in every column's header cell (or in none, with --unit)",
+                         file=log.file, field=log.field(log.axes[missing[0]]))
+    factor = unit_factor(first_unit, family, kind, field=column, file=log.file)
+    for i, other_unit in stated[1:]:
+        other_factor = unit_factor(other_unit, family, kind, field=log.field(log.axes[i]),
+                                   file=log.file)
+        if not math.isclose(other_factor, factor, rel_tol=1e-12):
+            raise InputError(f"states {other_unit!r} while {column} states {first_unit!r}; "
+                             f"expected one unit for every column", file=log.file,
+                             field=log.field(log.axes[i]))
+    if unit is not None and not math.isclose(unit_factor(unit, family, kind, field="--unit"),
+                                             factor, rel_tol=1e-12):
+        raise InputError(f"{unit!r} disagrees with the unit the header states ({first_unit!r}, "
+                         f"{column}); give --unit {first_unit} or leave it out",
+                         file=log.file, field="--unit")
+    return first_unit, "the header"
 
 
 # --------------------------------------------------------------------------- the mask
@@ -955,6 +1031,11 @@ def _duration(seconds: float) -> str:
     return f"{seconds / 3600:.4g} h" if seconds >= 3600 else f"{seconds:.4g} s"
 
 
+def _stated_by(analysis: AllanAnalysis) -> str:
+    return ("stated in the log's header" if analysis.unit_source == "the header"
+            else "given by --unit")
+
+
 def method_text(analysis: AllanAnalysis) -> str:
     kind = ("rate samples (data_type freq)" if analysis.kind == "rate"
             else "angle increments cumulated to the angle (data_type phase)")
@@ -974,8 +1055,10 @@ def _provenance(analysis: AllanAnalysis, fit: AllanFit) -> str:
             f"{analysis.rate_hz:g} Hz)")
 
 
-def datasheet_document(analysis: AllanAnalysis, meta: DatasheetMeta | None = None) -> dict[str, Any]:
-    """The fit as a datasheet mapping (validated by :func:`validate_datasheet`)."""
+def datasheet_document(analysis: AllanAnalysis, meta: DatasheetMeta | None = None,
+                       judgement: MaskJudgement | None = None) -> dict[str, Any]:
+    """The fit as a datasheet mapping (validated by :func:`validate_datasheet`); with
+    ``judgement``, its ``mask`` field (:func:`mask_record`)."""
     meta = meta or DatasheetMeta()
     family = analysis.sensor
     log = analysis.log
@@ -1061,7 +1144,8 @@ def datasheet_document(analysis: AllanAnalysis, meta: DatasheetMeta | None = Non
                      + "); --overbound derates the fit to cover it")
     today = meta.date or datetime.datetime.now(datetime.UTC).date().isoformat()
     header = (f"Measured by gyroreq {__version__} allan from {Path(log.file).name} "
-              f"(sha256 {log.sha256[:16]}): {analysis.kind} samples in {analysis.unit}, "
+              f"(sha256 {log.sha256[:16]}): {analysis.kind} samples in {analysis.unit} (the unit "
+              f"{_stated_by(analysis)}), "
               f"{analysis.rate_hz:g} Hz, {log.n_samples} samples ({_duration(analysis.record_s)}), "
               f"axes {', '.join(axes)}" + (f" (columns {', '.join(log.names)})" if log.header else "")
               + ". " + method_text(analysis))
@@ -1079,6 +1163,8 @@ def datasheet_document(analysis: AllanAnalysis, meta: DatasheetMeta | None = Non
     }
     if other:
         document["other"] = other
+    if judgement is not None:
+        document["mask"] = mask_record(judgement, analysis)
     return document
 
 
@@ -1177,20 +1263,159 @@ def png_bytes(analysis: AllanAnalysis, mask: AllanMask | None, dpi: float = 130.
     return buf.getvalue()
 
 
-def mask_verdicts(analysis: AllanAnalysis, mask: AllanMask) -> list[dict[str, Any]]:
-    """Per axis and term: fitted vs tolerance, and whether the measured ADEV stays under
-    the mask at every fitted τ."""
-    rows = []
-    for axis, fit in analysis.fits.items():
-        for name, tol in mask.values.items():
-            coef = fit.coefficients[name]
-            rows.append({"axis": axis, "term": name, "fitted": coef.value, "high": coef.high,
-                         "tolerance": tol, "met": coef.value <= tol})
-        tau = fit.curve.tau[fit.used]
-        under = bool(np.all(fit.curve.adev[fit.used] <= mask.adev(tau)))
-        rows.append({"axis": axis, "term": "ADEV", "fitted": None, "high": None,
-                     "tolerance": None, "met": under})
-    return rows
+@dataclass(frozen=True)
+class MaskTerm:
+    """One coefficient of the mask judged: the largest fitted value over the axes (the one
+    the datasheet states) against the spec's 1σ tolerance, SI."""
+
+    name: str
+    """N, B or K."""
+    term: str
+    """The model's term (``gyro.random_walk`` …)."""
+    tolerance: float
+    fitted: float | None
+    """The largest fitted value over the axes; None: not detected in any axis."""
+    axis: str | None
+    upper: float | None = None
+    """Not detected: the largest upper limit (ĉ + 2 SD) over the axes."""
+
+    @property
+    def verdict(self) -> str:
+        """``met`` (fitted ≤ tolerance, or not detected with its upper limit ≤ tolerance),
+        ``not_met`` (fitted > tolerance) or ``not_assessed`` (not detected, and its upper
+        limit above the tolerance: the log cannot tell)."""
+        if self.fitted is not None:
+            return "met" if self.fitted <= self.tolerance else "not_met"
+        return "met" if self.upper is not None and self.upper <= self.tolerance else "not_assessed"
+
+
+@dataclass(frozen=True)
+class MaskJudgement:
+    """The log against a spec's mask (:func:`judge_mask`)."""
+
+    mask: AllanMask
+    terms: tuple[MaskTerm, ...]
+    above: tuple[tuple[str, float, float], ...] = ()
+    """(axis, τ, measured/mask) where a measured ADEV point is above the mask (the largest
+    excess of the axis): shown, not judged."""
+
+    @property
+    def verdict(self) -> str:
+        """``not_met`` when a term is not met; ``met`` when every term is; else (a term the
+        log cannot decide, or a spec that bounds none of N, B, K) ``not_assessed``."""
+        verdicts = [t.verdict for t in self.terms]
+        if "not_met" in verdicts:
+            return "not_met"
+        return "met" if verdicts and all(v == "met" for v in verdicts) else "not_assessed"
+
+
+def judge_mask(analysis: AllanAnalysis, mask: AllanMask) -> MaskJudgement:
+    """Judge the fit against ``mask``: each bounded coefficient's largest fitted value over the
+    axes (the datasheet's: 1σ, with --overbound the overbounded one) against its 1σ tolerance.
+
+    The measured ADEV points are not judged (each scatters with its own few degrees of
+    freedom at long τ); where one lies above the mask it is reported (:attr:`MaskJudgement.above`).
+    """
+    terms = []
+    for name, tolerance in mask.values.items():
+        worst = analysis.worst(name)
+        q = analysis.sensor.quantities[name]
+        if worst is not None:
+            axis, coef = worst
+            terms.append(MaskTerm(name, str(q.term), tolerance, coef.value, axis))
+        else:
+            upper = max(f.coefficients[name].high for f in analysis.fits.values())
+            terms.append(MaskTerm(name, str(q.term), tolerance, None, None, upper))
+    above = []
+    if mask.values:
+        for axis, fit in analysis.fits.items():
+            tau = fit.curve.tau[fit.used]
+            ratio = fit.curve.adev[fit.used] / mask.adev(tau)
+            k = int(np.argmax(ratio))
+            if ratio[k] > 1:
+                above.append((axis, float(tau[k]), float(ratio[k])))
+    return MaskJudgement(mask=mask, terms=tuple(terms), above=tuple(above))
+
+
+def _pair(tr: Any, a: float, b: float) -> tuple[str, str]:
+    """``a`` and ``b`` with the fewest significant digits (3 to 6) that tell them apart."""
+    for digits in range(3, 7):
+        x, y = tr.num(a, digits), tr.num(b, digits)
+        if x != y:
+            break
+    return x, y
+
+
+def mask_statement(judgement: MaskJudgement, analysis: AllanAnalysis, tr: Any = None) -> str:
+    """The verdict in one line: ``mask SPEC: not met — B 0.31 °/h > 0.25 °/h (the fitted
+    values against the spec's 1σ tolerances)``; when not met, only the terms that are not
+    (and those not decided); when met, every term."""
+    from gyroreq.report.i18n import Translator
+
+    tr = tr or Translator()
+    several = len(analysis.fits) > 1
+    verdict = judgement.verdict
+    items = []
+    for t in judgement.terms:
+        if verdict != "met" and t.verdict == "met":
+            continue
+        unit = tr.unit(analysis.sensor.quantities[t.name].unit)
+        name = tr("allan_mask_axis", name=t.name, axis=t.axis) if several and t.axis else t.name
+        value = t.fitted if t.fitted is not None else t.upper
+        shown, limit = _pair(tr, analysis.in_unit(t.name, value or 0.0),
+                             analysis.in_unit(t.name, t.tolerance))
+        key = "allan_mask_le" if (value or 0.0) <= t.tolerance else "allan_mask_gt"
+        if t.fitted is None:
+            key = key.replace("allan_mask_", "allan_mask_undetected_")
+        items.append(tr(key, name=name, value=f"{shown} {unit}", tolerance=f"{limit} {unit}"))
+    spec = judgement.mask.spec_file or judgement.mask.spec_name
+    if not judgement.terms:
+        return tr("allan_mask_not_assessed", spec=spec, items=tr("allan_mask_nothing"))
+    return tr(f"allan_mask_{verdict}", spec=spec, items=", ".join(items),
+              basis=tr("allan_mask_basis"))
+
+
+def mask_notes(judgement: MaskJudgement, tr: Any = None) -> list[str]:
+    """What the verdict does not judge: the measured points above the mask, and the terms
+    the spec does not bound (:attr:`AllanMask.remarks`)."""
+    from gyroreq.report.i18n import Translator
+
+    tr = tr or Translator()
+    out = [tr("allan_mask_above", tau=f"{tr.num(tau, 4)} s", axis=axis, ratio=tr.num(ratio, 3))
+           for axis, tau, ratio in judgement.above]
+    return out + list(judgement.mask.remarks)
+
+
+def mask_record(judgement: MaskJudgement, analysis: AllanAnalysis) -> dict[str, Any]:
+    """The datasheet's ``mask`` field: the spec, the verdict, its sentence and each term
+    (fitted or its upper limit, and the tolerance, in the term's datasheet unit)."""
+    mask = judgement.mask
+    terms: dict[str, Any] = {}
+    for t in judgement.terms:
+        q = analysis.sensor.quantities[t.name]
+        entry: dict[str, Any] = {"coefficient": t.name}
+        if t.fitted is not None:
+            entry["fitted"] = _g(analysis.in_unit(t.name, t.fitted))
+            entry["axis"] = t.axis
+        else:
+            entry["upper_limit"] = _g(analysis.in_unit(t.name, t.upper or 0.0))
+        entry["tolerance"] = _g(analysis.in_unit(t.name, t.tolerance))
+        entry["unit"] = q.unit
+        entry["verdict"] = t.verdict
+        terms[t.term] = entry
+    record: dict[str, Any] = {
+        "spec": str(mask.spec_file or mask.spec_name), "spec_name": mask.spec_name,
+        "verdict": judgement.verdict, "statement": mask_statement(judgement, analysis),
+        "basis": ("the largest fitted value over the axes (1σ, as this datasheet states it) "
+                  "against the spec's balanced tolerance at 1σ"
+                  + (f" (its {mask.level:g}σ tolerance / {mask.level:g})" if mask.level != 1
+                     else "")),
+        "terms": terms,
+    }
+    notes = mask_notes(judgement)
+    if notes:
+        record["notes"] = notes
+    return record
 
 
 def html_page(analysis: AllanAnalysis, document: dict[str, Any],
@@ -1230,24 +1455,18 @@ def html_page(analysis: AllanAnalysis, document: dict[str, Any],
                           f"<td>{'yes' if fit.used[i] else 'no'}</td></tr>")
     mask_html = ""
     if mask is not None:
-        items = []
-        for row in mask_verdicts(analysis, mask):
-            if row["term"] == "ADEV":
-                items.append(f"<li>axis {e(row['axis'])}: the measured ADEV is "
-                             f"{'under' if row['met'] else '<strong>above</strong>'} the mask at "
-                             f"{'every' if row['met'] else 'some'} fitted τ</li>")
-                continue
-            name = row["term"]
-            q = fam.quantities[name]
-            items.append(f"<li>axis {e(row['axis'])}, {e(q.name)}: fitted "
-                         f"{_fmt(analysis.in_unit(name, row['fitted']))} vs tolerance "
-                         f"{_fmt(analysis.in_unit(name, row['tolerance']))} {e(q.unit)} (1σ): "
-                         f"{'met' if row['met'] else '<strong>not met</strong>'}</li>")
-        remarks = "".join(f"<li>{e(r)}</li>" for r in mask.remarks)
+        from gyroreq.report.i18n import Translator
+
+        tr = Translator()
+        judgement = judge_mask(analysis, mask)
+        items = [f"<li>{e(n)}</li>" for n in mask_notes(judgement, tr)]
+        verdict = e(mask_statement(judgement, analysis, tr))
+        if judgement.verdict != "met":
+            verdict = f"<strong>{verdict}</strong>"
         mask_html = (f"<h2>Spec mask</h2><p>{e(mask.spec_name)} ({e(str(mask.spec_file))}): the ADEV "
                      f"of a process at the allocated tolerances, at 1σ (the requirement's level is "
-                     f"{mask.level:g}σ; a kσ tolerance is divided by k).</p><ul>{''.join(items)}"
-                     f"{remarks}</ul>")
+                     f"{mask.level:g}σ; a kσ tolerance is divided by k).</p><p>{verdict}</p>"
+                     f"<ul>{''.join(items)}</ul>")
     svg = figure_svg(analysis, mask)
     title = f"Allan deviation of {Path(log.file).name}"
     return f"""<!DOCTYPE html>
@@ -1266,7 +1485,8 @@ td:first-child, td:nth-child(2) {{ text-align: left; }}
 </head>
 <body>
 <h1>{e(title)}</h1>
-<p>{e(log.file)} (sha256 {e(log.sha256[:16])}): {e(analysis.kind)} samples in {e(analysis.unit)},
+<p>{e(log.file)} (sha256 {e(log.sha256[:16])}): {e(analysis.kind)} samples in {e(analysis.unit)}
+(the unit {e(_stated_by(analysis))}),
 {analysis.rate_hz:g} Hz, {log.n_samples} samples ({e(_duration(analysis.record_s))}), axes
 {e(', '.join(analysis.fits))}; sensor {e(fam.group)}.</p>
 <h2>Fitted coefficients</h2>

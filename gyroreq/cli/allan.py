@@ -21,7 +21,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "allan", help="fit N, B, K (and Q) to a sensor log's Allan deviation; write a datasheet",
         description="Compute the overlapping Allan deviation of a sensor log (CSV with or without "
-                    "a header, or .npy; one column per axis x, y, z, or one column) at octave tau, "
+                    "a header, or .npy; one column per axis x, y, z, or one column; the samples' "
+                    "unit from --unit or from the header, e.g. 'gyro_x [rad/s]') at octave tau, "
                     "fit the IEEE Std 952 Annex C terms (quantisation Q, random walk N, bias "
                     "instability B, rate random walk K) by weighted non-negative least squares, "
                     "and write a datasheet YAML (the largest value over the axes), an HTML page "
@@ -35,15 +36,21 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--sensor", choices=("gyro", "accel"), default="gyro",
                    help="gyro (default) or accel terms in the datasheet")
     p.add_argument("--unit", default=None,
-                   help="unit of the samples (default deg/s, or deg for increments; accel: "
-                        "m/s^2, or m/s)")
+                   help="unit of the samples, e.g. rad/s or deg/s (increments: rad or deg; "
+                        "accel: m/s^2 or g, increments m/s): required unless the log's header "
+                        "states it in brackets, e.g. 'gyro_x [rad/s]' (then --unit, if given, "
+                        "must agree); never assumed")
     p.add_argument("--tau-min", default=None, metavar="Q", help="shortest tau in the fit, e.g. '0.1 s'")
     p.add_argument("--tau-max", default=None, metavar="Q", help="longest tau in the fit, e.g. '2 h'")
     p.add_argument("--overbound", action="store_true",
                    help="scale the fit by the smallest factor >= 1 that puts it at or above the "
                         "measured ADEV at every fitted tau")
     p.add_argument("--mask", metavar="SPEC", default=None,
-                   help="draw (and judge against) the ADEV mask of SPEC's allocated tolerances")
+                   help="judge the fit against SPEC's balanced tolerances at 1σ (the largest "
+                        "fitted N, B, K over the axes against each tolerance): one line "
+                        "'gyroreq: mask SPEC: met|not met|not assessed — ...' on stderr, the "
+                        "verdict in the datasheet's 'mask' field, the mask on the plot; exit 1 "
+                        "when not met or not decided")
     p.add_argument("-o", "--output", metavar="FILE", default=None,
                    help="write the datasheet (.yaml) to FILE atomically instead of stdout")
     p.add_argument("--html", metavar="FILE", default=None, help="write an HTML page with the plot")
@@ -112,6 +119,8 @@ def run(args: argparse.Namespace) -> int:
         datasheet_document,
         datasheet_text,
         html_page,
+        judge_mask,
+        mask_statement,
         png_bytes,
         require_allantools,
     )
@@ -141,7 +150,8 @@ def run(args: argparse.Namespace) -> int:
                            tau_min=tau_min, tau_max=tau_max)
     meta = DatasheetMeta(vendor=args.vendor, model=args.model, technology=args.technology,
                          grade=args.grade, date=date)
-    document = datasheet_document(analysis, meta)
+    judgement = judge_mask(analysis, mask) if mask is not None else None
+    document = datasheet_document(analysis, meta, judgement)
     stdout = args.output in (None, "-")
     text = datasheet_text(document, file=None if stdout else args.output)
     outputs: list[Output] = []
@@ -155,4 +165,8 @@ def run(args: argparse.Namespace) -> int:
     write_outputs(outputs)  # all or none; devices and FIFOs written through
     if stdout:
         sys.stdout.write(text)
-    return 0
+    if judgement is None:
+        return 0
+    sys.stdout.flush()
+    print(f"gyroreq: {mask_statement(judgement, analysis)}", file=sys.stderr)
+    return 0 if judgement.verdict == "met" else 1  # not met, or not decided

@@ -164,6 +164,36 @@ class OtherValue:
 
 
 @dataclass(frozen=True)
+class MaskTermRecord:
+    """One term of a fitted datasheet's ``mask``: fitted (or its upper limit) against the
+    tolerance, in ``unit``; and in SI."""
+
+    term_id: str
+    coefficient: str
+    tolerance: float
+    unit: str
+    verdict: str
+    tolerance_si: float
+    fitted: float | None = None
+    upper_limit: float | None = None
+    axis: str | None = None
+
+
+@dataclass(frozen=True)
+class MaskRecord:
+    """A fitted datasheet's verdict against a spec's Allan-deviation mask
+    (``gyroreq allan --mask SPEC``)."""
+
+    spec: str
+    verdict: str
+    terms: dict[str, MaskTermRecord]
+    statement: str | None = None
+    spec_name: str | None = None
+    basis: str | None = None
+    notes: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
 class Datasheet:
     """A validated datasheet. ``values`` holds only the terms it states."""
 
@@ -181,6 +211,7 @@ class Datasheet:
     other: list[OtherValue] = field(default_factory=list)
     lines: dict[str, int] = field(default_factory=dict, repr=False)
     warnings: list[str] = field(default_factory=list)
+    mask: MaskRecord | None = None
 
     @property
     def name(self) -> str:
@@ -237,10 +268,57 @@ def _build(raw: dict[str, Any], ctx: ErrorContext) -> Datasheet:
                     via_note=via.get("note"))
     other = [_other(item, f"other[{i}]") for i, item in enumerate(raw.get("other", []))]
     warnings = density_cross_check(values.get("gyro.random_walk"), other, ctx.file)
+    mask = _mask(raw["mask"], groups, ctx) if "mask" in raw else None
     return Datasheet(file=ctx.file, vendor=raw["vendor"], model=raw["model"], kind=raw["kind"],
                      technology=raw["technology"], accel_technology=raw.get("accel_technology"),
                      grade=raw["grade"], source=source, values=values, notes=raw.get("notes"),
-                     sigma_map=sigma_map, other=other, lines=ctx.lines, warnings=warnings)
+                     sigma_map=sigma_map, other=other, lines=ctx.lines, warnings=warnings,
+                     mask=mask)
+
+
+def _mask(raw: dict[str, Any], groups: tuple[Group, ...], ctx: ErrorContext) -> MaskRecord:
+    """The ``mask`` field, its verdicts checked against its numbers: a term whose fitted value
+    is above its tolerance is not met, below it met; one not detected is met only with its
+    upper limit at or below the tolerance; the whole is not met when a term is not, met when
+    every term is, else not assessed. (Values equal as written may go either way: they were
+    compared before rounding.)"""
+    terms: dict[str, MaskTermRecord] = {}
+    for term_id, item in raw["terms"].items():
+        dotted = f"mask.terms.{term_id}"
+        term = TERM_BY_ID.get(term_id)
+        if term is None or term.id.split(".", 1)[0] not in groups:
+            raise ctx.error(f"expected a term id of this datasheet's sensors (e.g. "
+                            f"{groups[0]}.random_walk), got {show_value(term_id)}", dotted)
+        tolerance = convert_quantity({"value": item["tolerance"], "unit": item["unit"]},
+                                     term.dimension, field=f"{dotted}.unit")
+        fitted, upper = item.get("fitted"), item.get("upper_limit")
+        if (fitted is None) == (upper is None):
+            raise ctx.error("expected either 'fitted' or 'upper_limit' (not detected)", dotted)
+        value, limit = (fitted if fitted is not None else upper), item["tolerance"]
+        allowed = ({"met", "not_met"} if fitted is not None else {"met", "not_assessed"})
+        if value > limit:
+            allowed -= {"met"}
+        elif value < limit:
+            allowed -= {"not_met", "not_assessed"}
+        if item["verdict"] not in allowed:
+            what = "fitted" if fitted is not None else "upper limit"
+            raise ctx.error(f"verdict {item['verdict']!r} contradicts its numbers ({what} "
+                            f"{value:g} against the tolerance {limit:g} {item['unit']}); "
+                            f"expected {' or '.join(sorted(allowed))}", f"{dotted}.verdict")
+        terms[term_id] = MaskTermRecord(
+            term_id=term_id, coefficient=item["coefficient"], tolerance=float(limit),
+            unit=item["unit"], verdict=item["verdict"], tolerance_si=tolerance.value_si,
+            fitted=None if fitted is None else float(fitted),
+            upper_limit=None if upper is None else float(upper), axis=item.get("axis"))
+    verdicts = [t.verdict for t in terms.values()]
+    overall = ("not_met" if "not_met" in verdicts else
+               "met" if verdicts and all(v == "met" for v in verdicts) else "not_assessed")
+    if raw["verdict"] != overall:
+        raise ctx.error(f"verdict {raw['verdict']!r} contradicts its terms; expected {overall!r}",
+                        "mask.verdict")
+    return MaskRecord(spec=raw["spec"], verdict=raw["verdict"], terms=terms,
+                      statement=raw.get("statement"), spec_name=raw.get("spec_name"),
+                      basis=raw.get("basis"), notes=tuple(raw.get("notes", ())))
 
 
 def _numeric(level: int | str) -> Sigma:

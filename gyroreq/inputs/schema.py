@@ -363,11 +363,40 @@ def datasheet_schema() -> dict[str, Any]:
             }, required=["name", "as_published"]),
                 "description": "published parameters that are not among the 11 terms "
                                "(recorded, not assessed)"},
+            "mask": _datasheet_mask(),
         },
         "required": ["gyroreq_datasheet", "vendor", "model", "kind", "technology", "grade",
                      "source", "sensors"],
         "additionalProperties": False,
     }
+
+
+MASK_VERDICTS = ("met", "not_met", "not_assessed")
+"""The verdicts of a fitted datasheet's ``mask`` (``gyroreq allan --mask SPEC``)."""
+
+
+def _datasheet_mask() -> dict[str, Any]:
+    text = {"type": "string", "minLength": 1}
+    number = {"type": "number", "minimum": 0}
+    term = _object({
+        "coefficient": {"enum": ["N", "B", "K"]},
+        "fitted": {**number, "description": "the largest fitted value over the axes (1σ)"},
+        "axis": {"enum": ["x", "y", "z"]},
+        "upper_limit": {**number, "description": "not detected: its upper limit (c + 2 SD)"},
+        "tolerance": {**number, "description": "the spec's balanced tolerance at 1σ"},
+        "unit": text,
+        "verdict": {"enum": list(MASK_VERDICTS)},
+    }, required=["coefficient", "tolerance", "unit", "verdict"])
+    return _object({
+        "spec": text, "spec_name": text,
+        "verdict": {"enum": list(MASK_VERDICTS)},
+        "statement": text, "basis": text,
+        "terms": {"type": "object", "additionalProperties": term,
+                  "description": "by term id (gyro.random_walk, ...)"},
+        "notes": {"type": "array", "items": {"type": "string"}},
+    }, required=["spec", "verdict", "terms"],
+        description="the verdict of a fitted datasheet against a spec's Allan-deviation mask "
+                    "(gyroreq allan --mask SPEC): fitted value against tolerance per term")
 
 
 def _datasheet_sensors() -> dict[str, Any]:

@@ -1466,6 +1466,58 @@ _REVIEW_MESSAGES: dict[str, dict[str, str]] = {
 for _lang, _entries in _REVIEW_MESSAGES.items():
     _MESSAGES[_lang].update(_entries)
 
+_ALLAN_MESSAGES: dict[str, dict[str, str]] = {
+    # The verdict of ``gyroreq allan --mask SPEC`` (:func:`gyroreq.analyses.allan.mask_statement`):
+    # on the terminal, in the datasheet's ``mask`` field and on the HTML page.
+    "en": {
+        "allan_mask_met": "mask {spec}: met — {items} ({basis})",
+        "allan_mask_not_met": "mask {spec}: not met — {items} ({basis})",
+        "allan_mask_not_assessed": "mask {spec}: not assessed — {items}",
+        "allan_mask_basis": "the fitted values against the spec's 1σ tolerances",
+        "allan_mask_nothing": "the spec allocates none of N, B, K",
+        "allan_mask_le": "{name} {value} ≤ {tolerance}",
+        "allan_mask_gt": "{name} {value} > {tolerance}",
+        "allan_mask_axis": "{name} (axis {axis})",
+        "allan_mask_undetected_le": "{name} not detected (upper limit {value} ≤ {tolerance})",
+        "allan_mask_undetected_gt": ("{name} not detected (upper limit {value} > {tolerance}: "
+                                     "undecided)"),
+        "allan_mask_above": ("the measured Allan deviation is above the mask at τ = {tau} (axis "
+                             "{axis}, × {ratio}): shown, not judged"),
+    },
+    "ru": {
+        "allan_mask_met": "маска {spec}: выполнена — {items} ({basis})",
+        "allan_mask_not_met": "маска {spec}: не выполнена — {items} ({basis})",
+        "allan_mask_not_assessed": "маска {spec}: не оценена — {items}",
+        "allan_mask_basis": "значения из аппроксимации против допусков ТЗ на уровне 1σ",
+        "allan_mask_nothing": "ТЗ не задаёт допусков ни на N, ни на B, ни на K",
+        "allan_mask_le": "{name} {value} ≤ {tolerance}",
+        "allan_mask_gt": "{name} {value} > {tolerance}",
+        "allan_mask_axis": "{name} (ось {axis})",
+        "allan_mask_undetected_le": "{name} не обнаружен (верхняя граница {value} ≤ {tolerance})",
+        "allan_mask_undetected_gt": ("{name} не обнаружен (верхняя граница {value} > {tolerance}: "
+                                     "не решено)"),
+        "allan_mask_above": ("измеренная девиация Аллана выше маски при τ = {tau} (ось {axis}, "
+                             "× {ratio}): показано, но не оценивается"),
+    },
+    "uk": {
+        "allan_mask_met": "маска {spec}: виконана — {items} ({basis})",
+        "allan_mask_not_met": "маска {spec}: не виконана — {items} ({basis})",
+        "allan_mask_not_assessed": "маска {spec}: не оцінена — {items}",
+        "allan_mask_basis": "значення з апроксимації проти допусків ТЗ на рівні 1σ",
+        "allan_mask_nothing": "ТЗ не задає допусків ні на N, ні на B, ні на K",
+        "allan_mask_le": "{name} {value} ≤ {tolerance}",
+        "allan_mask_gt": "{name} {value} > {tolerance}",
+        "allan_mask_axis": "{name} (вісь {axis})",
+        "allan_mask_undetected_le": "{name} не виявлено (верхня межа {value} ≤ {tolerance})",
+        "allan_mask_undetected_gt": ("{name} не виявлено (верхня межа {value} > {tolerance}: "
+                                     "не вирішено)"),
+        "allan_mask_above": ("виміряна девіація Аллана вища за маску при τ = {tau} (вісь {axis}, "
+                             "× {ratio}): показано, але не оцінюється"),
+    },
+}
+for _lang, _entries in _ALLAN_MESSAGES.items():
+    _MESSAGES[_lang].update(_entries)
+
 SENTENCE_KEYS: tuple[str, ...] = tuple(k for k in _REVIEW_MESSAGES["en"]
                                        if k.startswith(("s_", "conv_meaning_")))
 """The message keys whose English text is a sentence the program writes into a document (a
