@@ -4,7 +4,7 @@ Run: python benchmarks/allan.py [--samples N] [--npy-only]
 Writes a synthetic one-axis gyro log (100 Hz, white rate noise + a sum of Gauss-Markov
 processes for flicker + a rate random walk; 10⁷ samples = 27.8 h) as .npy and as CSV to a
 temporary folder (the CSV takes a while to *write*; that is not timed), then times one
-`gyroreq allan LOG --rate 100 -o ds.yaml --html page.html` process per format (wall time,
+`gyroreq allan LOG --rate 100 --unit deg/s -o ds.yaml --html page.html` process per format (wall time,
 start-up and imports included) and reports the process's peak resident memory
 (``resource.getrusage``, ``ru_maxrss``). A second process times the phases (read, ADEV,
 fit, the page with its SVG plot) of the .npy log.
@@ -89,8 +89,8 @@ def write_csv(path: Path, data: np.ndarray, chunk: int = 1_000_000) -> None:
 
 
 def run_cli(log: Path, out: Path) -> tuple[int, float, float]:
-    argv = [sys.executable, "-c", CHILD, "allan", str(log), "--rate", str(RATE), "-o",
-            str(out / f"{log.stem}.yaml"), "--html", str(out / f"{log.stem}.html")]
+    argv = [sys.executable, "-c", CHILD, "allan", str(log), "--rate", str(RATE), "--unit", "deg/s",
+            "-o", str(out / f"{log.stem}.yaml"), "--html", str(out / f"{log.stem}.html")]
     start = time.perf_counter()
     proc = subprocess.run(argv, cwd=ROOT, capture_output=True, text=True)
     outer = time.perf_counter() - start

@@ -636,6 +636,23 @@ def test_the_unit_is_read_from_the_header(tmp_path):
     assert same["sensors"]["gyro"]["random_walk"]["value"] == walk
 
 
+@pytest.mark.parametrize(("header", "delimiter"), [
+    ("gyro_z [rad/s],gyro_x [rad/s],gyro_y [rad/s]", ","),
+    ("gyro_z [rad/s]\tgyro_x [rad/s]\tgyro_y [rad/s]", "\t"),
+    ("gyro_z [rad/s]  gyro_x [rad/s] gyro_y[rad/s]", " "),  # separated by spaces
+])
+def test_header_units_stay_with_their_columns(tmp_path, header, delimiter):
+    from gyroreq.analyses.allan import read_log
+
+    path = tmp_path / "imu.txt"
+    with open(path, "w", encoding="utf-8") as fh:
+        fh.write(header + "\n")
+        np.savetxt(fh, np.random.default_rng(0).standard_normal((300, 3)), delimiter=delimiter)
+    log = read_log(path)
+    assert log.names == ("gyro_z", "gyro_x", "gyro_y") and log.axes == ("z", "x", "y")
+    assert log.units == ("rad/s",) * 3
+
+
 def test_missing_allantools_names_the_extra(tmp_path, capsys, monkeypatch):
     log = _write(tmp_path / "ok.csv", _rows(500))
     monkeypatch.setitem(sys.modules, "allantools", None)  # import allantools → ImportError
@@ -681,3 +698,32 @@ def test_compare_prints_the_fit_provenance(main_cli, capsys):
     assert (f"gyro.random_walk: fitted to a measured Allan deviation: 68.3% interval "
             f"{lo:.4g}–{hi:.4g} deg/sqrt(h)") in page
     assert "gyro.random_walk: as stated: statistic fitted." in page
+
+
+def test_the_allan_examples_run(tmp_path, monkeypatch, capsys):
+    """Every line of ``gyroreq allan --help``'s examples, on logs made here under the names the
+    lines use (rates in deg/s; a CSV whose header states rad/s; increments in rad)."""
+    import shlex
+    import shutil
+
+    from gyroreq.cli.examples import EXAMPLES
+
+    rng = np.random.default_rng(3)
+    np.savetxt(tmp_path / "gyro.csv", rng.normal(0, 1e-3, 4096))
+    with open(tmp_path / "imu.csv", "w", encoding="utf-8") as fh:
+        fh.write("gyro_x [rad/s],gyro_y [rad/s],gyro_z [rad/s]\n")
+        np.savetxt(fh, rng.normal(0, 1e-4, (4096, 3)), delimiter=",")
+    np.save(tmp_path / "gyro.npy", rng.normal(0, 1e-7, 4096))
+    (tmp_path / "specs").mkdir()
+    shutil.copy(BALANCED, tmp_path / "specs" / "balanced.yaml")
+    monkeypatch.chdir(tmp_path)
+    for line, _ in EXAMPLES["allan"]:
+        argv = shlex.split(line)[1:]
+        code = main(argv)
+        err = capsys.readouterr().err
+        if "--mask" in argv:
+            assert code in (0, 1) and err.startswith("gyroreq: mask specs/balanced.yaml: "), err
+        else:
+            assert code == 0, err
+        if "-o" in argv:
+            assert load_datasheet(tmp_path / argv[argv.index("-o") + 1]).kind == "gyro"

@@ -64,10 +64,12 @@ EXAMPLES: dict[str, tuple[tuple[str, str], ...]] = {
         ("gyroreq export matlab specs/balanced.yaml --rate 200", "an imuSensor snippet"),
     ),
     "allan": (
-        ("gyroreq allan gyro.csv --rate 100 -o gyro.yaml --html gyro.html",
-         "Allan deviation of a log, fitted noise terms as a datasheet"),
-        ("gyroreq allan gyro.npy --rate 400 --kind increment --mask specs/balanced.yaml",
-         "against the spec's balanced tolerances"),
+        ("gyroreq allan gyro.csv --rate 100 --unit deg/s -o gyro.yaml --html gyro.html",
+         "Allan deviation of a log of rates in deg/s, fitted noise terms as a datasheet"),
+        ("gyroreq allan imu.csv --rate 200 -o imu.yaml",
+         "a CSV whose header states the unit (gyro_x [rad/s], gyro_y [rad/s], gyro_z [rad/s])"),
+        ("gyroreq allan gyro.npy --rate 400 --kind increment --unit rad --mask specs/balanced.yaml",
+         "angle increments in rad against the spec's balanced tolerances (exit 1 when not met)"),
     ),
     "completion": (
         ("gyroreq completion bash > ~/.local/share/bash-completion/completions/gyroreq",
