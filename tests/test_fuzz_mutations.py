@@ -14,7 +14,20 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
-from fuzz.mutate import ALL_COMMANDS, Invocation, Stats, classify, run_cases, run_child, summary
+from fuzz.mutate import (
+    ALL_COMMANDS,
+    COMPARE_SPEC,
+    SPECIAL_WORDS,
+    WORDS,
+    Invocation,
+    Stats,
+    classify,
+    put_special_files,
+    run_cases,
+    run_child,
+    special_files,
+    summary,
+)
 
 CASES = int(os.environ.get("GYROREQ_FUZZ_CASES", "36"))
 SEED = int(os.environ.get("GYROREQ_FUZZ_SEED", "2024"))
@@ -99,3 +112,49 @@ def test_child_caps_and_classification(tmp_path: Path, monkeypatch: pytest.Monke
             assert code == 2 and "out of memory" in stderr  # the cap, not the machine, said no
     else:
         assert reason is not None and reason.startswith(expected), (reason, code, stderr)
+
+
+# --------------------------------------------------------------------------- special files
+
+def test_the_value_lists_name_no_system_path():
+    """The hostile values stand in for special files the case makes itself (never the machine's
+    /dev/null, /dev/zero or /etc)."""
+    for word in WORDS:
+        assert "/dev/" not in word and "/etc" not in word and "/proc" not in word, word
+    assert set(SPECIAL_WORDS) <= set(WORDS)
+
+
+def test_each_case_makes_its_own_special_files(tmp_path):
+    import stat
+
+    with special_files(tmp_path) as places:
+        assert set(places) == set(SPECIAL_WORDS)
+        assert all(str(tmp_path) in path for path in places.values())
+        for word, minor in (("@null-device@", 3), ("@zero-device@", 5)):
+            node = Path(places[word])
+            if node.exists():  # made only as root
+                mode = os.stat(node)
+                assert stat.S_ISCHR(mode.st_mode) and mode.st_rdev == os.makedev(1, minor)
+        fifo = Path(places["@fifo@"])
+        assert stat.S_ISFIFO(os.stat(fifo).st_mode)
+        assert fifo.read_text() == fifo.read_text() == ""  # every reader gets its end of file
+        outside = os.path.normpath(os.path.join(tmp_path / "in", places["@traversal@"]))
+        assert Path(outside).read_text() == "name: outside\n"
+        text = put_special_files("datasheet: @fifo@ # @null-device@", places)
+        assert text == f"datasheet: {fifo} # {places['@null-device@']}"
+
+
+@pytest.mark.parametrize("word", ["@null-device@", "@fifo@", "@traversal@"])
+def test_a_special_file_as_a_datasheet_keeps_the_contract(tmp_path, word):
+    """compare with the case's own device node, FIFO or a path climbing out of the folder as
+    its datasheet: one line naming it, exit 2, no hang."""
+    with special_files(tmp_path) as places:
+        sheet = places[word]
+        if word == "@null-device@" and not Path(sheet).exists():
+            pytest.skip("making a device node needs root")
+        out = tmp_path / "out"
+        inv = Invocation("compare", ["compare", str(COMPARE_SPEC), sheet, "--format", "json",
+                                     "-o", str(out / "c.json")], ("c.json",), (sheet,), out)
+        code, stdout, stderr = run_child(inv.argv, out)
+        assert classify(inv, code, stdout, stderr) is None, (code, stderr)
+        assert code == 2

@@ -93,7 +93,7 @@ def test_an_allan_log(tmp_path, capsys):
     log = tmp_path / "gyro.yaml"  # a CSV log under the name the datasheet output would take
     rng = np.random.default_rng(0)
     np.savetxt(log, rng.normal(0, 1e-3, size=(4096, 1)))
-    refused(capsys, ["allan", str(log), "--rate", "100", "-o", str(log)], log)
+    refused(capsys, ["allan", str(log), "--rate", "100", "--unit", "deg/s", "-o", str(log)], log)
 
 
 def test_a_template_through_a_symlink(tmp_path, capsys):
@@ -178,3 +178,22 @@ def test_allan_output_into_a_fifo_is_written_through(tmp_path, allan_log, option
     for other, path in others.items():
         if other != option:
             assert path.is_file() and path.stat().st_size > 0
+
+
+def test_several_outputs_are_written_all_or_none(tmp_path):
+    """A target that cannot be written (its folder is missing) leaves the others as they were,
+    with no temporary file; two outputs naming one file (through a symlink) are refused."""
+    from gyroreq.errors import InputError
+    from gyroreq.report.output import Output, write_outputs
+
+    kept = tmp_path / "kept.yaml"
+    kept.write_text("old\n", encoding="utf-8")
+    with pytest.raises(InputError, match="--png: cannot write: the folder"):
+        write_outputs([Output(kept, b"new\n"), Output(tmp_path / "nope" / "p.png", b"x", "--png")])
+    assert kept.read_text(encoding="utf-8") == "old\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["kept.yaml"]
+    link = tmp_path / "link.yaml"
+    link.symlink_to(kept)
+    with pytest.raises(InputError, match="is also the file of --output"):
+        write_outputs([Output(kept, b"a"), Output(link, b"b", "--html")])
+    assert kept.read_text(encoding="utf-8") == "old\n"

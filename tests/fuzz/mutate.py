@@ -104,8 +104,9 @@ def special_files(folder: Path) -> Iterator[dict[str, str]]:
 
     ``@null-device@``, ``@zero-device@``: character devices like /dev/null (1, 3) and
     /dev/zero (1, 5) made here (without root they cannot be: the path then names nothing).
-    ``@fifo@``: a FIFO with a writer (a shell loop, stopped on exit) that gives every reader
-    one short line, so that a command reading it gets its end of file rather than waiting.
+    ``@fifo@``: a FIFO with a writer (a shell loop, stopped on exit) that opens and closes it
+    for every reader, so that a command reading it gets its end of file (an empty input,
+    always the same) rather than waiting.
     ``@traversal@``: ``../`` climbed to the root and back down to a file of this folder.
     """
     places: dict[str, str] = {}
@@ -120,8 +121,7 @@ def special_files(folder: Path) -> Iterator[dict[str, str]]:
     outside = folder / "outside.yaml"
     outside.write_text("name: outside\n", encoding="utf-8")
     places["@traversal@"] = "../" * 12 + str(outside.resolve()).lstrip("/")
-    writer = subprocess.Popen(["sh", "-c", 'while :; do printf "name: fifo\\n" > "$0"; done',
-                               str(fifo)])
+    writer = subprocess.Popen(["sh", "-c", 'while :; do : > "$0"; done', str(fifo)])
     try:
         yield places
     finally:
