@@ -625,9 +625,9 @@ def test_the_unit_is_read_from_the_header(tmp_path):
     np.savetxt(plain, rate, fmt="%.12e")
     given_doc = yaml.safe_load(_cli_yaml(tmp_path, plain, "--rate", "10", "--unit", "rad/s",
                                          "--date", "2024-01-02"))
-    for term in ("random_walk",):
-        assert header_doc["sensors"]["gyro"][term]["value"] == given_doc["sensors"]["gyro"][term]["value"]
-    assert header_doc["sensors"]["gyro"]["random_walk"]["value"] == pytest.approx(0.1, rel=0.05)
+    walk_read = header_doc["sensors"]["gyro"]["random_walk"]["value"]
+    assert walk_read == given_doc["sensors"]["gyro"]["random_walk"]["value"]
+    assert walk_read == pytest.approx(0.1, rel=0.05)  # deg/√h; inside the 3σ interval above
     assert "in rad/s (the unit stated in the log's header)" in header_doc["notes"]
     assert "in rad/s (the unit given by --unit)" in given_doc["notes"]
     # --unit may repeat the header's unit in another spelling

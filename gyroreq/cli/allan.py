@@ -52,7 +52,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         "verdict in the datasheet's 'mask' field, the mask on the plot; exit 1 "
                         "when not met or not decided")
     p.add_argument("-o", "--output", metavar="FILE", default=None,
-                   help="write the datasheet (.yaml) to FILE atomically instead of stdout")
+                   help="write the datasheet (.yaml) to FILE instead of stdout (atomically, "
+                        "with --html and --png all or none; a device or FIFO is written "
+                        "into, never replaced)")
     p.add_argument("--html", metavar="FILE", default=None, help="write an HTML page with the plot")
     p.add_argument("--png", metavar="FILE", default=None, help="write the plot as a PNG")
     from gyroreq.cli.common import add_dpi_argument
