@@ -6,8 +6,6 @@ import argparse
 import datetime
 import os
 import sys
-import tempfile
-from collections.abc import Callable
 from pathlib import Path
 
 from gyroreq.errors import InputError
@@ -23,7 +21,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "allan", help="fit N, B, K (and Q) to a sensor log's Allan deviation; write a datasheet",
         description="Compute the overlapping Allan deviation of a sensor log (CSV with or without "
-                    "a header, or .npy; one column per axis x, y, z, or one column) at octave tau, "
+                    "a header, or .npy; one column per axis x, y, z, or one column; the samples' "
+                    "unit from --unit or from the header, e.g. 'gyro_x [rad/s]') at octave tau, "
                     "fit the IEEE Std 952 Annex C terms (quantisation Q, random walk N, bias "
                     "instability B, rate random walk K) by weighted non-negative least squares, "
                     "and write a datasheet YAML (the largest value over the axes), an HTML page "
@@ -37,17 +36,25 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--sensor", choices=("gyro", "accel"), default="gyro",
                    help="gyro (default) or accel terms in the datasheet")
     p.add_argument("--unit", default=None,
-                   help="unit of the samples (default deg/s, or deg for increments; accel: "
-                        "m/s^2, or m/s)")
+                   help="unit of the samples, e.g. rad/s or deg/s (increments: rad or deg; "
+                        "accel: m/s^2 or g, increments m/s): required unless the log's header "
+                        "states it in brackets, e.g. 'gyro_x [rad/s]' (then --unit, if given, "
+                        "must agree); never assumed")
     p.add_argument("--tau-min", default=None, metavar="Q", help="shortest tau in the fit, e.g. '0.1 s'")
     p.add_argument("--tau-max", default=None, metavar="Q", help="longest tau in the fit, e.g. '2 h'")
     p.add_argument("--overbound", action="store_true",
                    help="scale the fit by the smallest factor >= 1 that puts it at or above the "
                         "measured ADEV at every fitted tau")
     p.add_argument("--mask", metavar="SPEC", default=None,
-                   help="draw (and judge against) the ADEV mask of SPEC's allocated tolerances")
+                   help="judge the fit against SPEC's balanced tolerances at 1σ (the largest "
+                        "fitted N, B, K over the axes against each tolerance): one line "
+                        "'gyroreq: mask SPEC: met|not met|not assessed — ...' on stderr, the "
+                        "verdict in the datasheet's 'mask' field, the mask on the plot; exit 1 "
+                        "when not met or not decided")
     p.add_argument("-o", "--output", metavar="FILE", default=None,
-                   help="write the datasheet (.yaml) to FILE atomically instead of stdout")
+                   help="write the datasheet (.yaml) to FILE instead of stdout (atomically, "
+                        "with --html and --png all or none; a device or FIFO is written "
+                        "into, never replaced)")
     p.add_argument("--html", metavar="FILE", default=None, help="write an HTML page with the plot")
     p.add_argument("--png", metavar="FILE", default=None, help="write the plot as a PNG")
     from gyroreq.cli.common import add_dpi_argument
@@ -66,13 +73,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def _check_output(path: str | None, suffixes: tuple[str, ...], option: str,
                   inputs: dict[str, str]) -> None:
-    from gyroreq.report.output import check_output_path
+    from gyroreq.report.output import check_output_path, is_special
 
     if path is None or (path == "-" and option == "--output"):
         return
     name = check_output_path(path, option=option)
     suffix = Path(name).suffix.lower()
-    if (suffix and suffix not in suffixes) or (not suffix and option != "--output"):
+    named = not is_special(name)  # a device or FIFO is written through whatever its name
+    if named and ((suffix and suffix not in suffixes) or (not suffix and option != "--output")):
         raise InputError(f"expected a file name ending in {' or '.join(suffixes)}", file=name,
                          field=option)
     folder = os.path.dirname(name) or "."
@@ -113,10 +121,13 @@ def run(args: argparse.Namespace) -> int:
         datasheet_document,
         datasheet_text,
         html_page,
+        judge_mask,
+        mask_statement,
+        png_bytes,
         require_allantools,
-        write_png,
     )
     from gyroreq.cli.common import check_dpi
+    from gyroreq.report.output import Output, write_outputs
 
     check_dpi(args.dpi)
     require_allantools()
@@ -141,64 +152,23 @@ def run(args: argparse.Namespace) -> int:
                            tau_min=tau_min, tau_max=tau_max)
     meta = DatasheetMeta(vendor=args.vendor, model=args.model, technology=args.technology,
                          grade=args.grade, date=date)
-    document = datasheet_document(analysis, meta)
+    judgement = judge_mask(analysis, mask) if mask is not None else None
+    document = datasheet_document(analysis, meta, judgement)
     stdout = args.output in (None, "-")
     text = datasheet_text(document, file=None if stdout else args.output)
-    outputs: list[tuple[str, Callable[[str], None], str]] = []
+    outputs: list[Output] = []
     if not stdout:
-        outputs.append((args.output, _text_writer(text), "--output"))
+        outputs.append(Output(args.output, text.encode("utf-8"), "--output"))
     if args.html:
-        outputs.append((args.html, _text_writer(html_page(analysis, document, mask)), "--html"))
+        outputs.append(Output(args.html, html_page(analysis, document, mask).encode("utf-8"),
+                              "--html"))
     if args.png:
-        outputs.append((args.png, lambda tmp: write_png(analysis, mask, tmp, args.dpi or 130.0),
-                        "--png"))
-    write_all(outputs)
+        outputs.append(Output(args.png, png_bytes(analysis, mask, args.dpi or 130.0), "--png"))
+    write_outputs(outputs)  # all or none; devices and FIFOs written through
     if stdout:
         sys.stdout.write(text)
-    return 0
-
-
-def _text_writer(text: str) -> Callable[[str], None]:
-    def write(tmp: str) -> None:
-        with open(tmp, "w", encoding="utf-8", newline="") as fh:
-            fh.write(text)
-
-    return write
-
-
-def write_all(outputs: list[tuple[str, Callable[[str], None], str]]) -> None:
-    """Write every output to a temporary file beside it, then rename them all.
-
-    A failure while writing any of them leaves none written (and no temporary file);
-    the renames come last, within one folder each (the helpers of
-    :mod:`gyroreq.report.output` name the path and option in the error).
-    """
-    from gyroreq.report.output import check_output_path, file_mode, output_error
-
-    done: list[tuple[str, str, str]] = []
-    try:
-        for path, write, option in outputs:
-            target = Path(check_output_path(path, option=option))
-            try:
-                fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp",
-                                           dir=target.parent if str(target.parent) else ".")
-                os.close(fd)
-            except OSError as exc:
-                raise output_error(path, exc, option) from None
-            done.append((tmp, path, option))
-            try:
-                write(tmp)
-                os.chmod(tmp, file_mode(target))
-            except OSError as exc:
-                raise output_error(path, exc, option) from None
-    except BaseException:
-        for tmp, _, _ in done:
-            Path(tmp).unlink(missing_ok=True)
-        raise
-    for index, (tmp, path, option) in enumerate(done):
-        try:
-            os.replace(tmp, path)
-        except OSError as exc:
-            for rest, _, _ in done[index:]:
-                Path(rest).unlink(missing_ok=True)
-            raise output_error(path, exc, option) from None
+    if judgement is None:
+        return 0
+    sys.stdout.flush()
+    print(f"gyroreq: {mask_statement(judgement, analysis)}", file=sys.stderr)
+    return 0 if judgement.verdict == "met" else 1  # not met, or not decided
