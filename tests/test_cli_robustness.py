@@ -410,6 +410,9 @@ def test_bom_and_crlf_read_like_the_plain_file(tmp_path, capsys, variant):
     ours = json.loads(capsys.readouterr().out)
     assert main(["report", str(SPEC), "--format", "json"]) == 1
     theirs = json.loads(capsys.readouterr().out)
+    for doc, file in ((ours, str(path)), (theirs, str(SPEC))):
+        for t in doc["terms"]:   # each value names the file it came from
+            assert t["source"].pop("file") == (file if t["source"]["from"] == "spec" else None)
     assert ours["total"] == theirs["total"] and ours["terms"] == theirs["terms"]
 
 
