@@ -1,0 +1,237 @@
+"""Every term a report counts is a row of its tables, and the rows add up to the printed total.
+
+The spec below gives a value to every term of the registry (:data:`gyroreq.terms.TERMS`,
+grouped by ``Term.group``) under a multi-position procedure, so that the turntable's terms
+(``indexing.*``) count as well as the gyros' and the accelerometers'. For every format the
+report (and its exports) is written in, each term the JSON document counts (given, ΔA ≠ 0)
+must be a row; for Markdown and CSV the rows' ΔA must combine to the totals printed (RSS:
+√ΣΔA², sum: Σ|ΔA|). The test is generic over the registry: a group added to ``terms.py``
+gets a value here from its own table row, must count in the JSON (checked) and must then be
+a row of every format.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import re
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from gyroreq.cli import main
+from gyroreq.report.i18n import Translator
+from gyroreq.terms import TERMS
+
+GROUPS = tuple(dict.fromkeys(t.group for t in TERMS))
+"""The registry's groups, in table order (derived here on purpose, not imported)."""
+
+VALUES = {  # term id → the spec's value; small enough that first order holds for each
+    "gyro.bias_repeatability": "0.01 deg/h",
+    "gyro.in_run_bias": "0.003 deg/h",
+    "gyro.scale_factor": "50 ppm",
+    "gyro.misalignment": "10 arcsec",
+    "gyro.quantization": "0.5 arcsec",
+    "gyro.random_walk": "0.003 deg/sqrt(h)",
+    "gyro.g_sensitivity": "0.01 deg/h/g",
+    "gyro.rate_random_walk": "0.001 deg/h/sqrt(h)",
+    "accel.bias_repeatability": "100 ug",
+    "accel.in_run_bias": "50 ug",
+    "accel.scale_factor": "100 ppm",
+    "accel.misalignment": "10 arcsec",
+    "accel.quantization": "1e-4 m/s",
+    "accel.velocity_random_walk": "0.01 m/s/sqrt(h)",
+    "indexing.angle_error": "20 arcsec",
+    "indexing.repeatability": "0.01 deg/h",
+}
+"""A term missing here is given 10⁻³ of its display unit (the test then checks it counts)."""
+
+PROCEDURE = "positions: 2-symmetric, index_time: 10 s, max_tilt: 1 deg, heading: worst"
+
+
+def spec_text(requirement: str) -> str:
+    """A spec giving every term of the registry, each in its own group."""
+    groups: dict[str, list[str]] = {}
+    for t in TERMS:
+        value = VALUES.get(t.id, f"1e-3 {t.display_unit}")
+        groups.setdefault(t.group, []).append(f"    {t.id.split('.', 1)[1]}: {value}")
+    sensors = "\n".join(f"  {g}:\n" + "\n".join(lines) for g, lines in groups.items())
+    return (f"gyroreq: 1\nname: every term\nsite: {{latitude: 45 deg}}\n"
+            f"alignment: {{time: 20 min, configuration: three-axis, {PROCEDURE}}}\n"
+            f"requirement: {{{requirement}}}\nsensors:\n{sensors}\n")
+
+
+REQUIREMENTS = {
+    "sigma-rss": "azimuth: 3 arcmin",
+    "bound-sum": "azimuth: 6 arcmin, statistic: bound, combine: sum",
+}
+
+
+@pytest.fixture(scope="module", params=sorted(REQUIREMENTS))
+def spec(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    path = tmp_path_factory.mktemp("every-term") / "every-term.yaml"
+    path.write_text(spec_text(REQUIREMENTS[request.param]), encoding="utf-8")
+    return path
+
+
+def _write(spec: Path, fmt: str, *extra: str, command: str = "report") -> Path:
+    suffix = {"reqs": "csv"}.get(fmt, fmt)
+    out = spec.parent / f"{command}-{fmt}-{'-'.join(extra) or 'en'}.{suffix}"
+    if not out.exists():
+        code = main([command, str(spec), "--format", fmt, *extra, "-o", str(out)])
+        assert code in (0, 1), (command, fmt, extra, code)
+    return out
+
+
+@pytest.fixture(scope="module")
+def doc(spec: Path) -> dict[str, Any]:
+    return json.loads(_write(spec, "json").read_text(encoding="utf-8"))
+
+
+def counted(doc: dict[str, Any]) -> list[dict[str, Any]]:
+    """The terms the document counts: given, with a non-zero ΔA."""
+    return [t for t in doc["terms"] if t["given"] and t["azimuth_error_arcmin"]]
+
+
+def test_every_group_of_the_registry_counts(doc):
+    """The spec exercises every group: otherwise the tests below would not cover it."""
+    groups = {t["group"] for t in counted(doc)}
+    assert groups == set(GROUPS), f"no counted term of {set(GROUPS) - groups}: give VALUES"
+    assert doc["validity"]["status"] == "valid"
+    assert doc["total"]["rss_arcmin"] > 0
+
+
+@pytest.mark.parametrize("lang", ["en", "ru", "uk"])
+def test_every_group_has_a_heading_in_every_language(lang):
+    """``tr.group_label`` gives each registry group a message of the tables (not its key)."""
+    tr = Translator(lang)
+    labels = [tr.group_label(g, None) for g in GROUPS]
+    assert all(label and not label.startswith("group_") for label in labels), labels
+    assert len(set(labels)) == len(labels), labels
+    english = [Translator("en").group_label(g, None) for g in GROUPS]
+    if lang != "en":
+        assert not set(labels) & set(english), labels
+
+
+# --------------------------------------------------------------------------- the rows
+
+def _md_rows(text: str) -> dict[str, list[str]]:
+    """The budget table's rows of a Markdown report: term id → its cells."""
+    rows: dict[str, list[str]] = {}
+    for line in text.splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) > 3 and (m := re.fullmatch(r"`([a-z_]+\.[a-z_]+)`", cells[1])):
+            rows.setdefault(m.group(1), cells)
+    return rows
+
+
+def _md_budget(text: str, tr: Translator) -> list[str]:
+    """The budget table of a Markdown report: the block of table lines holding its totals."""
+    lines = text.splitlines()
+    end = next(i for i, line in enumerate(lines) if line.startswith(f"| **{tr('total_sum')}**"))
+    start = end
+    while start > 0 and lines[start - 1].startswith("|"):
+        start -= 1
+    return lines[start:end + 1]
+
+
+def _number(cell: str) -> float:
+    """A printed number (``2.99``, ``**2,99**``, ``0.5 ⚠``) as a float."""
+    return float(re.sub(r"[*⚠\s\u2009\u202f]", "", cell).replace(",", "."))
+
+
+@pytest.mark.parametrize("lang", ["en", "ru", "uk"])
+def test_markdown_rows_add_up_to_the_totals(spec, doc, lang):
+    """Each counted term is a row of the budget table and its rows' ΔA give the printed totals.
+
+    Each row and each total is printed to 3 significant digits: a relative rounding error of
+    at most 0.5/100 each, so the combined rows and the printed total agree within 1 %
+    (RSS and sum alike)."""
+    tr = Translator(lang)
+    table = _md_budget(_write(spec, "md", "--lang", lang).read_text(encoding="utf-8"), tr)
+    rows = _md_rows("\n".join(table))
+    missing = [t["id"] for t in counted(doc) if t["id"] not in rows]
+    assert not missing, f"counted but not shown: {missing}"
+    for group in GROUPS:
+        heading = f"| ***{tr.group_label(group, doc['technology'])}*** |"
+        assert any(line.startswith(heading) for line in table), heading
+    values = [_number(cells[3]) for cells in rows.values()]
+    totals = {line.split("|")[1].strip(): _number(line.split("|")[4]) for line in table[-2:]}
+    rss, total = totals[f"**{tr('total_rss')}**"], totals[f"**{tr('total_sum')}**"]
+    assert math.sqrt(sum(v * v for v in values)) == pytest.approx(rss, rel=0.01)
+    assert sum(abs(v) for v in values) == pytest.approx(total, rel=0.01)
+
+
+def test_csv_rows_add_up_to_the_totals(spec, doc):
+    """The CSV's rows (full precision) give the document's totals to rounding."""
+    rows = list(csv.DictReader(io.StringIO(_write(spec, "csv").read_text(encoding="utf-8"))))
+    ids = [r["id"] for r in rows]
+    assert [t["id"] for t in counted(doc) if t["id"] not in ids] == []
+    values = [float(r["azimuth_error_arcmin"]) for r in rows]
+    assert math.sqrt(sum(v * v for v in values)) == pytest.approx(doc["total"]["rss_arcmin"],
+                                                                  rel=1e-9)
+    assert sum(abs(v) for v in values) == pytest.approx(doc["total"]["sum_arcmin"], rel=1e-9)
+
+
+def _html_term_rows(page: str, table_id: str | None = None) -> list[str]:
+    """The ``data-id`` of the term rows of an HTML page's budget table (or of ``table_id``)."""
+    if table_id is not None:
+        start = page.index(f'id="{table_id}"')
+        page = page[start:page.index("</table>", start)]
+    else:
+        start = page.index('<table class="terms"')
+        page = page[start:page.index("</table>", start)]
+    return re.findall(r'<tr class="(?:term|whatif-term)[^"]*" data-id="([^"]+)"', page)
+
+
+@pytest.mark.parametrize("lang", ["en", "ru", "uk"])
+def test_html_rows_and_what_if_rows(spec, doc, lang):
+    page = _write(spec, "html", "--lang", lang).read_text(encoding="utf-8")
+    for table in (None, "whatif-table"):
+        shown = _html_term_rows(page, table)
+        assert [t["id"] for t in counted(doc) if t["id"] not in shown] == [], table
+    tr = Translator(lang)
+    for group in GROUPS:
+        assert f'<tbody class="group-{group}">' in page
+        assert tr.group_label(group, doc["technology"]) in page
+
+
+def test_latex_rows(spec, doc):
+    """The LaTeX table (fragment and standalone) has a row per counted term: its id."""
+    fragment = _write(spec, "tex").read_text(encoding="utf-8")
+    text = fragment.replace("\\_", "_").replace("\\allowbreak{}", "")
+    for t in counted(doc):
+        assert re.search(rf"\\texttt\{{\s*{re.escape(t['id'])}\s*\}}", text), t["id"]
+    tr = Translator("en")
+    for group in GROUPS:
+        assert tr.group_label(group, doc["technology"]) in text
+
+
+def test_json_has_every_term(doc):
+    assert {t["id"] for t in doc["terms"]} == {t.id for t in TERMS}
+
+
+def test_requirements_csv_lists_every_counted_term(spec, doc):
+    """``--format reqs``: one requirement per counted term."""
+    reqs = list(csv.DictReader(io.StringIO(_write(spec, "reqs").read_text(encoding="utf-8"))))
+    assert [t["id"] for t in counted(doc) if t["id"] not in {r["term"] for r in reqs}] == []
+
+
+def test_xlsx_sheets_list_every_counted_term(spec, doc):
+    """``--format xlsx``: the Budget sheet and the Requirements sheet have a row per term."""
+    openpyxl = pytest.importorskip("openpyxl")
+    book = openpyxl.load_workbook(_write(spec, "xlsx"))
+    for name in ("Budget", "Requirements"):
+        cells = {str(c.value) for row in book[name].iter_rows() for c in row if c.value}
+        assert [t["id"] for t in counted(doc) if t["id"] not in cells] == [], name
+
+
+def test_reqif_lists_every_counted_term(spec, doc):
+    """``--format reqif``: a spec object per counted term."""
+    pytest.importorskip("reqif")
+    text = _write(spec, "reqif").read_text(encoding="utf-8")
+    assert [t["id"] for t in counted(doc) if f">{t['id']}<" not in text
+            and f'"{t["id"]}"' not in text] == []
