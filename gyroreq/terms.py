@@ -8,6 +8,7 @@ their definitions are in ``docs/model.md``.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 
@@ -85,6 +86,16 @@ TERM_BY_ID: dict[str, Term] = {t.id: t for t in TERMS}
 N_TERMS = len(TERMS)
 CORE_TERM_IDS: tuple[str, ...] = tuple(t.id for t in TERMS if t.core)
 """The paper's 11 primary errors, in table order."""
+GROUPS: tuple[str, ...] = tuple(dict.fromkeys(t.group for t in TERMS))
+"""The term groups in table order (``gyro``, ``accel``, ``indexing``): the headings of every
+report's tables, read from :data:`TERMS` and nowhere else."""
+
+
+def groups_in(groups: Iterable[str]) -> tuple[str, ...]:
+    """The distinct ``groups`` in table order (:data:`GROUPS`), any group the table does not
+    know after them in the order met: a table drawn group by group shows every one it gets."""
+    present = list(dict.fromkeys(groups))
+    return (*(g for g in GROUPS if g in present), *(g for g in present if g not in GROUPS))
 
 
 def term_index(term_id: str) -> int:

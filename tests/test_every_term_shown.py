@@ -138,9 +138,14 @@ def _md_budget(text: str, tr: Translator) -> list[str]:
     return lines[start:end + 1]
 
 
+_SUPERSCRIPTS = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
+
+
 def _number(cell: str) -> float:
-    """A printed number (``2.99``, ``**2,99**``, ``0.5 ⚠``) as a float."""
-    return float(re.sub(r"[*⚠\s\u2009\u202f]", "", cell).replace(",", "."))
+    """A printed number (``2.99``, ``**2,99**``, ``0.5 ⚠``, ``2.47e-05``, ``−2,47·10⁻⁵``)."""
+    text = re.sub(r"[*⚠\s\u2009\u202f]", "", cell).replace(",", ".").replace("\u2212", "-")
+    mantissa, _, power = text.partition("·10")
+    return float(mantissa + (f"e{power.translate(_SUPERSCRIPTS)}" if power else ""))
 
 
 @pytest.mark.parametrize("lang", ["en", "ru", "uk"])
@@ -199,15 +204,40 @@ def test_html_rows_and_what_if_rows(spec, doc, lang):
         assert tr.group_label(group, doc["technology"]) in page
 
 
-def test_latex_rows(spec, doc):
-    """The LaTeX table (fragment and standalone) has a row per counted term: its id."""
-    fragment = _write(spec, "tex").read_text(encoding="utf-8")
-    text = fragment.replace("\\_", "_").replace("\\allowbreak{}", "")
-    for t in counted(doc):
-        assert re.search(rf"\\texttt\{{\s*{re.escape(t['id'])}\s*\}}", text), t["id"]
+def _tex_budget(text: str, tr: Translator, doc: dict[str, Any]) -> list[str]:
+    """The budget table's lines of a LaTeX report: its first group heading to its totals,
+    with the id's escapes undone (``\\_``, ``\\allowbreak{}``)."""
+    text = text.replace("\\_", "_").replace("\\allowbreak{}", "")
+    start = text.index(f"\\emph{{{tr.group_label(GROUPS[0], doc['technology'])}}}")
+    end = text.index("\n", text.index(f"\\textbf{{{tr('total_sum')}}}", start))
+    return text[start:end].splitlines()
+
+
+@pytest.mark.parametrize("standalone", [False, True], ids=["fragment", "standalone"])
+def test_latex_rows_add_up_to_the_totals(spec, doc, standalone):
+    """The LaTeX budget table has every group's heading and a row per counted term (its id in
+    ``\\texttt``); in the fragment (id a column of its own) the rows' ΔA give the printed
+    totals within the 1 % of rounding 3-digit numbers (see the Markdown test)."""
     tr = Translator("en")
+    out = spec.parent / f"report-{'standalone' if standalone else 'fragment'}.tex"
+    if not out.exists():
+        assert main(["report", str(spec), "-o", str(out),
+                     *(["--standalone"] if standalone else [])]) in (0, 1)
+    table = _tex_budget(out.read_text(encoding="utf-8"), tr, doc)
     for group in GROUPS:
-        assert tr.group_label(group, doc["technology"]) in text
+        assert any(f"\\emph{{{tr.group_label(group, doc['technology'])}}}" in line
+                   for line in table), group
+    rows = {m.group(1): line for line in table
+            if (m := re.search(r"\\texttt\{\s*([a-z_]+\.[a-z_]+)\s*\}", line))}
+    assert [t["id"] for t in counted(doc) if t["id"] not in rows] == []
+    if standalone:
+        return
+    cells = [[c.strip() for c in line.split("&")] for line in [*rows.values(), *table[-2:]]]
+    values = [_number(c[3].replace("(!)", "")) for c in cells[:-2]]
+    totals = {c[0]: _number(c[3].replace("\\textbf{", "").replace("}", "")) for c in cells[-2:]}
+    rss, total = (totals[f"\\textbf{{{tr(key)}}}"] for key in ("total_rss", "total_sum"))
+    assert math.sqrt(sum(v * v for v in values)) == pytest.approx(rss, rel=0.01)
+    assert sum(abs(v) for v in values) == pytest.approx(total, rel=0.01)
 
 
 def test_json_has_every_term(doc):
@@ -235,3 +265,37 @@ def test_reqif_lists_every_counted_term(spec, doc):
     text = _write(spec, "reqif").read_text(encoding="utf-8")
     assert [t["id"] for t in counted(doc) if f">{t['id']}<" not in text
             and f'"{t["id"]}"' not in text] == []
+
+
+# --------------------------------------------------------------------------- any group
+
+def test_groups_in_follows_the_registry():
+    """Table order, each group once, a group the registry does not know kept (last)."""
+    from gyroreq.terms import groups_in
+
+    assert groups_in(t.group for t in reversed(TERMS)) == GROUPS
+    assert groups_in(["new", GROUPS[-1], "new", GROUPS[0]]) == (GROUPS[0], GROUPS[-1], "new")
+
+
+def test_no_template_names_the_groups():
+    """A template takes its groups from the document (``term_groups``), never from a list of
+    its own: no group name in quotes in any bundled template."""
+    from gyroreq.report.render import template_dir
+
+    quoted = re.compile("|".join(rf"[\"']{re.escape(g)}[\"']" for g in GROUPS))
+    found = {p.name: quoted.findall(p.read_text(encoding="utf-8"))
+             for p in sorted(Path(template_dir()).glob("*.j2"))}
+    assert {name: hits for name, hits in found.items() if hits} == {}
+
+
+@pytest.mark.parametrize("fmt", ["md", "html", "tex"])
+def test_a_group_new_to_the_templates_is_drawn(doc, fmt):
+    """A term of a group no template has heard of (a copy of the last term, renamed) is a row
+    under its own heading: the tables are drawn from the document's groups."""
+    from gyroreq.report.render import render
+
+    new = {**doc["terms"][-1], "id": "newgroup.some_error", "group": "newgroup"}
+    page = render({**doc, "terms": [*doc["terms"], new]}, fmt)
+    page = page.replace("\\_", "_").replace("\\allowbreak{}", "")
+    assert "newgroup.some_error" in page
+    assert "group_newgroup" in page  # the heading: the message key, until the tables have one

@@ -105,7 +105,8 @@ def add_render_arguments(parser: argparse.ArgumentParser) -> None:
                              "writes it as report.tex with its figures as PDF (figures/*.pdf)")
     parser.add_argument("--template", metavar="PATH", default=None,
                         help="render with your own jinja2 template (sandboxed; variables: "
-                             "doc, tr, term_name, lang, paper, plots, figures, standalone, "
+                             "doc, tr, term_name, term_groups, lang, paper, plots, figures, "
+                             "standalone, "
                              "version)")
 
 

@@ -1671,8 +1671,8 @@ class Translator:
         gyros (LG)" / "Accelerometers (AC)" only for RLG gyros; "Gyros (FOG)", "Gyros (MEMS)",
         "Accelerometers (MEMS)" for a stated technology; else "Gyros" / "Accelerometers"."""
         gyro, accel = self._techs(technology)
-        if group == "indexing":
-            return self("group_indexing")
+        if group not in _TECHNOLOGY_GROUPS:  # a group without a sensor technology (the turntable)
+            return self(f"group_{group}")
         if gyro == "RLG":
             return self(f"group_{_TECHNOLOGY_GROUPS.get(group, group)}_rlg")
         tech = gyro if group == "gyro" else accel

@@ -7,6 +7,9 @@ contract). Templates receive:
     that document;
 ``tr(key, **fields)``, ``term_name(id)``
     the wording in the report's language (:mod:`gyroreq.report.i18n`);
+``term_groups(terms)``
+    the groups of those terms in the registry's order (:func:`term_groups`): a table drawn
+    group by group loops over them, never over a list of its own;
 ``lang``
     ``"en"``, ``"ru"`` or ``"uk"``;
 ``plots``
@@ -68,6 +71,7 @@ from gyroreq.numbers import THIN_SPACE, format_number, localize
 from gyroreq.report.formats import spreadsheet_safe
 from gyroreq.report.i18n import LANGUAGES, Translator
 from gyroreq.report.unit_text import NBSP, quantity, siunitx, siunitx_quantity, unit_text
+from gyroreq.terms import groups_in
 
 FORMATS = ("md", "html", "tex", "csv", "json", "reqs")
 TEMPLATE_FILES = {"md": "report.md.j2", "html": "report.html.j2", "tex": "report.tex.j2"}
@@ -516,9 +520,17 @@ def _context(document: dict[str, Any], fmt: str, lang: str, standalone: bool,
     if fmt == "html":
         plots = html_plots(document, tr)
     scripts = tex_scripts(document) if fmt == "tex" else frozenset()
-    return {"doc": document, "tr": tr, "term_name": tr.term_name, "lang": lang, "plots": plots,
+    return {"doc": document, "tr": tr, "term_name": tr.term_name, "term_groups": term_groups,
+            "lang": lang, "plots": plots,
             "standalone": standalone, "scripts": scripts, "version": __version__,
             "paper": paper_size(paper, lang), "figures": dict(figures or {})}
+
+
+def term_groups(terms: Iterable[Mapping[str, Any]]) -> tuple[str, ...]:
+    """The groups of a document's ``terms`` in the registry's order
+    (:func:`gyroreq.terms.groups_in`): the tables that list their terms group by group loop
+    over these, so that no group a document counts goes without its rows."""
+    return groups_in(str(t["group"]) for t in terms)
 
 
 PLOT_BUILDERS: dict[str, tuple[str, str]] = {
