@@ -90,6 +90,10 @@ GROUPS: tuple[str, ...] = tuple(dict.fromkeys(t.group for t in TERMS))
 """The term groups in table order (``gyro``, ``accel``, ``indexing``): the headings of every
 report's tables, read from :data:`TERMS` and nowhere else."""
 
+GROUP_NOUNS: dict[str, str] = {"gyro": "gyro", "accel": "accelerometer", "indexing": "turntable"}
+"""Each group's noun in the English of the exports and remarks ("the turntable's indexing
+angle error"); the reports' headings are translated messages (``gyroreq.report.i18n``)."""
+
 
 def groups_in(groups: Iterable[str]) -> tuple[str, ...]:
     """The distinct ``groups`` in table order (:data:`GROUPS`), any group the table does not

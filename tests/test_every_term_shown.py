@@ -299,3 +299,22 @@ def test_a_group_new_to_the_templates_is_drawn(doc, fmt):
     page = page.replace("\\_", "_").replace("\\allowbreak{}", "")
     assert "newgroup.some_error" in page
     assert "group_newgroup" in page  # the heading: the message key, until the tables have one
+
+
+def test_every_group_has_a_noun():
+    """The English of the exports names each group's owner (``the turntable's …``)."""
+    from gyroreq.terms import GROUP_NOUNS
+
+    assert set(GROUPS) <= set(GROUP_NOUNS)
+
+
+@pytest.mark.parametrize("tolerances", [False, True], ids=["values", "tolerances"])
+def test_matlab_snippet_names_every_counted_term(spec, doc, tolerances, capsys):
+    """``export matlab``: each counted term is a property line (``<- id``) or, for a term of
+    no IMU sensor (the turntable's), a comment with its value; the snippet still parses."""
+    from gyroreq.report.matlab import parse_matlab_snippet
+
+    assert main(["export", "matlab", str(spec), *(["--tolerances"] if tolerances else [])]) == 0
+    text = capsys.readouterr().out
+    assert [t["id"] for t in counted(doc) if t["id"] not in text] == []
+    parse_matlab_snippet(text)

@@ -28,7 +28,7 @@ from gyroreq.report.document import (
     technology_document,
 )
 from gyroreq.report.unit_text import display
-from gyroreq.terms import TERM_BY_ID, TERMS
+from gyroreq.terms import GROUP_NOUNS, TERM_BY_ID, TERMS
 
 if TYPE_CHECKING:
     from gyroreq.analyses.compare import CandidateResult, CompareResult, TermAssessment
@@ -230,7 +230,8 @@ def _remarks(c: CandidateResult, sigma: float) -> list[str]:
     for (published, read), ids in declared.items():
         out.append(f"{', '.join(ids)}: published as '{published}', read as {read} (the "
                    f"datasheet's sigma_map).")
-    for group, word in (("gyro", "gyro"), ("accel", "accelerometer")):
+    for group in ("gyro", "accel"):  # the groups a datasheet supplies
+        word = GROUP_NOUNS[group]
         if c.candidate.sheet_for(group) is None:
             out.append(f"No {word} terms: the candidate's datasheet has no {word}s; combine it "
                        f"with another datasheet (--gyro GYRO.yaml --accel ACCEL.yaml).")
@@ -274,7 +275,7 @@ def _missing_remark(t: TermAssessment, c: CandidateResult, u: dict[str, Any]) ->
     unit = u["unit"]
     group = TERM_BY_ID[t.id].group
     if c.candidate.sheet_for(group) is None:
-        text = f"{t.id}: no {'gyro' if group == 'gyro' else 'accelerometer'} datasheet."
+        text = f"{t.id}: no {GROUP_NOUNS.get(group, group)} datasheet."
     else:
         text = f"{t.id} not stated: not assessed."
     if t.id.endswith("bias_repeatability") and \

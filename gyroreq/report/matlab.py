@@ -52,9 +52,10 @@ How ``imuSensor`` uses them (MathWorks' ``IMUSensorSimulator.m``, shared/positio
   values; a Monte Carlo draws them per run (e.g. ``gyro.ConstantBias = s*randn(1,3)``).
 
 Values are 1σ and in SI; a term without a value (NaN or absent) is left at MATLAB's default
-(0, ideal) with a comment; an unbounded tolerance is not written. The parser
-(:func:`parse_matlab_snippet`) reads such a snippet back (``name = value;`` lines), undoing
-each conversion, so that a round trip returns the values.
+(0, ideal) with a comment; an unbounded tolerance is not written. The terms of no IMU sensor
+(the turntable's ``indexing.*``) have no property: their values are written as comments. The
+parser (:func:`parse_matlab_snippet`) reads such a snippet back (``name = value;`` lines),
+undoing each conversion, so that a round trip returns the values.
 """
 
 from __future__ import annotations
@@ -65,7 +66,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 from gyroreq.errors import InputError
-from gyroreq.terms import TERM_BY_ID
+from gyroreq.terms import GROUP_NOUNS, TERM_BY_ID, TERMS
 
 NOISE_TYPES = ("single-sided", "double-sided")
 SENSORS: dict[str, str] = {"gyro": "gyroparams", "accel": "accelparams"}
@@ -163,6 +164,7 @@ def matlab_snippet(values: Mapping[str, float], *, sample_rate: float | None = N
                 out += _property_lines(group, prop, values, sample_rate, noise_type, what)
         out += _scale_factor_lines(group, values, what)
         out += _flicker_lines(group, values, sample_rate, alignment_time)
+    out += _other_group_lines(values, what)
     rate = "'SampleRate', fs, " if sample_rate is not None else ""
     out += ["", f"imu = imuSensor('accel-gyro', {rate}'Gyroscope', gyro, 'Accelerometer', accel);"]
     if sample_rate is None:
@@ -203,6 +205,21 @@ def _scale_factor_lines(group: str, values: Mapping[str, float], what: str) -> l
     return [f"% {tid} ({what} {_number(value)}): no {SENSORS[group]} property; where "
             f"AxesMisalignment takes a 3x3 matrix:",
             f"% {group}.AxesMisalignment = [{d} {a} {a}; {a} {d} {a}; {a} {a} {d}];"]
+
+
+def _other_group_lines(values: Mapping[str, float], what: str) -> list[str]:
+    """The values of terms outside the IMU's sensors (the turntable's ``indexing.*``): no
+    gyroparams/accelparams property takes them, so they are said in comments, not dropped."""
+    lines = []
+    for term in TERMS:
+        value = float(values.get(term.id, math.nan))
+        if term.group in SENSORS or math.isnan(value):
+            continue
+        shown = "unbounded" if math.isinf(value) else f"{_number(value)} {term.si_unit}"
+        owner = GROUP_NOUNS.get(term.group, term.group)
+        lines.append(f"% {term.id} (the {owner}'s {term.name} {term.symbol}): {what} {shown}; "
+                     f"no imuSensor property, not written")
+    return ["", *lines] if lines else []
 
 
 def _flicker_lines(group: str, values: Mapping[str, float], sample_rate: float | None,

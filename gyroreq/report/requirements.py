@@ -17,6 +17,7 @@ from typing import Any
 from gyroreq import CITATION as REFERENCE
 from gyroreq.numbers import format_number
 from gyroreq.report.formats import spreadsheet_safe
+from gyroreq.terms import GROUP_NOUNS
 
 VERIFICATION: dict[str, str] = {
     "bias_repeatability": "turn-on to turn-on test: 1σ of the bias over repeated turn-ons "
@@ -44,8 +45,6 @@ VERIFICATION: dict[str, str] = {
 COLUMNS = ("id", "term", "shall", "value", "unit", "statistic", "rationale", "verification",
            "tool", "spec_sha256", "reference")
 
-_GROUP_WORDS = {"gyro": "gyro", "accel": "accelerometer", "indexing": "turntable"}
-
 
 def requirement_rows(document: dict[str, Any]) -> list[dict[str, Any]]:
     """The rows of the requirements table from a report document with an allocation."""
@@ -60,7 +59,7 @@ def requirement_rows(document: dict[str, Any]) -> list[dict[str, Any]]:
         if "tolerance_si" not in t:
             continue
         group, key = t["id"].split(".", 1)
-        subject = f"The {_GROUP_WORDS.get(group, group)} {t['name']} ({t['symbol']})"
+        subject = f"The {GROUP_NOUNS.get(group, group)} {t['name']} ({t['symbol']})"
         unbounded = t.get("tolerance") is None
         if unbounded:
             shall = (f"{subject} is not constrained by the azimuth requirement (the procedure "
