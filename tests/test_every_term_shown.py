@@ -2,12 +2,15 @@
 
 The spec below gives a value to every term of the registry (:data:`gyroreq.terms.TERMS`,
 grouped by ``Term.group``) under a multi-position procedure, so that the turntable's terms
-(``indexing.*``) count as well as the gyros' and the accelerometers'. For every format the
-report (and its exports) is written in, each term the JSON document counts (given, ΔA ≠ 0)
-must be a row; for Markdown and CSV the rows' ΔA must combine to the totals printed (RSS:
-√ΣΔA², sum: Σ|ΔA|). The test is generic over the registry: a group added to ``terms.py``
-gets a value here from its own table row, must count in the JSON (checked) and must then be
-a row of every format.
+(``indexing.*``) count as well as the gyros' and the accelerometers'. For every format
+(``report`` in md/html/tex/csv/json, its what-if table, the reqs/xlsx/reqif exports, the
+MATLAB snippet, ``simulate --per-term``, ``diff`` and ``compare``) each term the JSON document
+counts (given, ΔA ≠ 0) must be a row, under its group's heading where the table has them;
+for Markdown, LaTeX, CSV and ``diff`` the rows' ΔA must combine to the totals printed (RSS
+√ΣΔA², sum Σ|ΔA|; both are printed whichever reading is judged). The test is generic over
+the registry: a group added to ``terms.py`` gets a value here from its own table row, must
+count in the JSON (checked), must have a heading in every language (checked) and must then
+be a row of every format; and a term of a group no template knows is still drawn.
 """
 
 from __future__ import annotations
@@ -52,11 +55,12 @@ VALUES = {  # term id → the spec's value; small enough that first order holds 
 PROCEDURE = "positions: 2-symmetric, index_time: 10 s, max_tilt: 1 deg, heading: worst"
 
 
-def spec_text(requirement: str) -> str:
-    """A spec giving every term of the registry, each in its own group."""
+def spec_text(requirement: str, scale: float = 1.0) -> str:
+    """A spec giving every term of the registry, each in its own group (its value × ``scale``)."""
     groups: dict[str, list[str]] = {}
     for t in TERMS:
-        value = VALUES.get(t.id, f"1e-3 {t.display_unit}")
+        number, unit = VALUES.get(t.id, f"1e-3 {t.display_unit}").split(" ", 1)
+        value = f"{float(number) * scale:g} {unit}"
         groups.setdefault(t.group, []).append(f"    {t.id.split('.', 1)[1]}: {value}")
     sensors = "\n".join(f"  {g}:\n" + "\n".join(lines) for g, lines in groups.items())
     return (f"gyroreq: 1\nname: every term\nsite: {{latitude: 45 deg}}\n"
@@ -119,12 +123,14 @@ def test_every_group_has_a_heading_in_every_language(lang):
 # --------------------------------------------------------------------------- the rows
 
 def _md_rows(text: str) -> dict[str, list[str]]:
-    """The budget table's rows of a Markdown report: term id → its cells."""
+    """The term rows of Markdown tables (a term id in code in the first or second cell): term
+    id → its cells."""
     rows: dict[str, list[str]] = {}
     for line in text.splitlines():
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
-        if len(cells) > 3 and (m := re.fullmatch(r"`([a-z_]+\.[a-z_]+)`", cells[1])):
-            rows.setdefault(m.group(1), cells)
+        ids = [m.group(1) for c in cells[:2] if (m := re.fullmatch(r"`([a-z_]+\.[a-z_]+)`", c))]
+        if len(cells) > 3 and ids:
+            rows.setdefault(ids[0], cells)
     return rows
 
 
@@ -267,6 +273,76 @@ def test_reqif_lists_every_counted_term(spec, doc):
             and f'"{t["id"]}"' not in text] == []
 
 
+# --------------------------------------------------------------------------- simulate, diff
+
+@pytest.fixture(scope="module")
+def sigma_spec(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    path = tmp_path_factory.mktemp("every-term-sigma") / "every-term.yaml"
+    path.write_text(spec_text(REQUIREMENTS["sigma-rss"]), encoding="utf-8")
+    return path
+
+
+@pytest.mark.parametrize("fmt", ["md", "html"])
+def test_simulate_per_term_rows(sigma_spec, fmt):
+    """``simulate --per-term``: a row per term the budget counts (a few runs: the rows, not
+    the numbers, are under test here)."""
+    report = json.loads(_write(sigma_spec, "json").read_text(encoding="utf-8"))
+    out = sigma_spec.parent / f"simulate.{fmt}"
+    assert main(["simulate", str(sigma_spec), "--runs", "8", "--rate", "5", "--per-term",
+                 "--workers", "1", "--no-progress", "-o", str(out)]) in (0, 1)
+    page = out.read_text(encoding="utf-8")
+    shown = (_md_rows(page) if fmt == "md"
+             else re.findall(r'<tr[^>]* data-id="([^"]+)"', page[page.index('id="per-term"'):]))
+    assert [t["id"] for t in counted(report) if t["id"] not in shown] == []
+
+
+def test_diff_rows_add_up_to_the_totals(sigma_spec):
+    """``diff`` of the spec against the same with every value × 2: every counted term changed,
+    so each is a row, and the new ΔA column gives the new totals printed (1 % rounding, as
+    above); first order is linear, so each new ΔA is twice the old (same rounding)."""
+    report = json.loads(_write(sigma_spec, "json").read_text(encoding="utf-8"))
+    doubled = sigma_spec.parent / "doubled.yaml"
+    doubled.write_text(spec_text(REQUIREMENTS["sigma-rss"], scale=2.0), encoding="utf-8")
+    out = sigma_spec.parent / "diff.md"
+    assert main(["diff", str(sigma_spec), str(doubled), "-o", str(out)]) in (0, 1)
+    text = out.read_text(encoding="utf-8")
+    rows = _md_rows(text)
+    assert [t["id"] for t in counted(report) if t["id"] not in rows] == []
+    old = [_number(c[3]) for c in rows.values()]
+    new = [_number(c[4]) for c in rows.values()]
+    assert new == pytest.approx([2 * v for v in old], rel=0.01)
+    totals = re.search(r"RSS ([0-9.]+)′ → ([0-9.]+)′; sum ([0-9.]+)′ → ([0-9.]+)′", text)
+    assert totals
+    assert math.sqrt(sum(v * v for v in new)) == pytest.approx(float(totals.group(2)), rel=0.01)
+    assert sum(abs(v) for v in new) == pytest.approx(float(totals.group(4)), rel=0.01)
+
+
+COMPARE = ("catalogue:honeywell-hg9900", "catalogue:honeywell-hg1700")
+
+
+@pytest.mark.parametrize("fmt", ["md", "html"])
+def test_compare_rows_of_every_candidate(sigma_spec, fmt):
+    """``compare`` under the multi-position procedure: each candidate's table has a row per
+    term its JSON counts, and those terms' ΔA give its totals (RSS and sum, to 1e-9)."""
+    spec = sigma_spec.parent / "compare.yaml"
+    spec.write_text(sigma_spec.read_text(encoding="utf-8")
+                    + f"candidates: [{', '.join(f'{c!r}' for c in COMPARE)}]\n", encoding="utf-8")
+    data = _write(spec, "json", command="compare")
+    page = _write(spec, fmt, command="compare").read_text(encoding="utf-8")
+    for c in json.loads(data.read_text(encoding="utf-8"))["candidates"]:
+        mine = [t for t in c["terms"] if t["given"] and t["azimuth_error_arcmin"]]
+        values = [t["azimuth_error_arcmin"] for t in mine]
+        assert math.hypot(*values) == pytest.approx(c["total_rss_arcmin"], rel=1e-9)
+        assert sum(values) == pytest.approx(c["total_sum_arcmin"], rel=1e-9)
+        if fmt == "html":
+            shown = _html_term_rows(page, f"c{c['rank']}-terms")
+        else:
+            start = page.index(f"## {c['rank']}. ")
+            section = page[start:page.find("\n## ", start + 1)]
+            shown = re.findall(r"^\| [^|]* `([a-z_]+\.[a-z_]+)` \|", section, flags=re.M)
+        assert [t["id"] for t in mine if t["id"] not in shown] == [], c["name"]
+
+
 # --------------------------------------------------------------------------- any group
 
 def test_groups_in_follows_the_registry():
@@ -318,3 +394,14 @@ def test_matlab_snippet_names_every_counted_term(spec, doc, tolerances, capsys):
     text = capsys.readouterr().out
     assert [t["id"] for t in counted(doc) if t["id"] not in text] == []
     parse_matlab_snippet(text)
+
+
+def test_a_user_template_gets_the_groups(tmp_path, capsys):
+    """``--template``: the sandboxed template receives ``term_groups`` too."""
+    template = tmp_path / "groups.md.j2"
+    template.write_text("{% for g in term_groups(doc.terms) %}{{ g }};{% endfor %}\n",
+                        encoding="utf-8")
+    spec = tmp_path / "every-term.yaml"
+    spec.write_text(spec_text(REQUIREMENTS["sigma-rss"]), encoding="utf-8")
+    assert main(["report", str(spec), "--template", str(template)]) in (0, 1)
+    assert capsys.readouterr().out.strip() == ";".join(GROUPS) + ";"
