@@ -1838,6 +1838,10 @@ class Translator:
             parts.append(self(f"vertical_{vertical}"))
         return ", ".join(parts)
 
+    def group_names(self, groups: list[str]) -> str:
+        """Term groups (``gyro``, ``accel``, …) by their localised names, comma-separated."""
+        return ", ".join(self(f"group_{g}") for g in groups)
+
     def floor(self, info: Mapping[str, Any], tilt_deg: float, *, sentence: bool = False) -> str:
         """Why no alignment time meets the requirement, and what would lift it: a procedures
         row or the ``readiness`` section (``limit_arcmin``, ``floor``, ``mechanism``,
