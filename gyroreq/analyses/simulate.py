@@ -602,7 +602,8 @@ def azimuth_from_means(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray, 
     dwell p (one position: P = 1). One position: :func:`estimate_azimuth` against
     :func:`true_azimuth`; a turned triad: the procedure's estimator on the dwells
     (:func:`gyroreq.model.alignment.azimuth_from_dwells`: its table and vertical rate); one
-    turned gyro: the dwells demodulated (:func:`demodulate`), :func:`estimate_case_azimuth`;
+    turned gyro: the dwells demodulated (:func:`demodulate`; on a levelled table the
+    accelerometer dwells averaged), :func:`estimate_case_azimuth`;
     both against :func:`true_case_azimuth`. The estimator is :func:`gyroreq.model.estimator`
     of ``options``.
     """
@@ -615,7 +616,8 @@ def azimuth_from_means(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray, 
         truth_az = true_case_azimuth(op, pitch, roll)
     elif op.procedure.indexed:
         rate = demodulate(op.procedure, op.configuration, means[:, :, 0, :])
-        force = demodulate(op.procedure, op.configuration, means[:, :, 1, :])
+        force = (means[:, :, 1, :].mean(axis=1) if op.table == "levelled"  # the same f each dwell
+                 else demodulate(op.procedure, op.configuration, means[:, :, 1, :]))
         truth_az = true_case_azimuth(op, pitch, roll)
         estimate = estimate_case_azimuth(op, rate, force, east_half=truth_az >= 0, algorithm=algorithm)
     else:
@@ -732,8 +734,8 @@ def dwell_truths(rate_case: np.ndarray, force_case: np.ndarray, angle: np.ndarra
 
 
 def table_leveling(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray) -> np.ndarray | None:
-    """Each run's L = R_y(θ)R_x(γ) when a triad turns on a levelled table, else None."""
-    if op.table != "levelled" or op.configuration != "three-axis":
+    """Each run's L = R_y(θ)R_x(γ) when the unit turns on a levelled table, else None."""
+    if op.table != "levelled":
         return None
     return alignment.rot_y(np.asarray(pitch, float)) @ alignment.rot_x(np.asarray(roll, float))
 
@@ -809,8 +811,13 @@ def estimate_case_azimuth(op: OperatingPoint, rate: np.ndarray, force: np.ndarra
     One gyro turned to three or more directions (:func:`gyroreq.model.strict.indexed_full`):
     :func:`alignment.azimuth_single_axis_indexed` on the case x, y components, the case
     heading; otherwise :func:`estimate_azimuth` (three-axis: ``algorithm``; one gyro at 0°
-    and 180°: the single-axis estimator on the bias-free y component).
+    and 180°: the single-axis estimator on the bias-free y component). One gyro on a levelled
+    table: :func:`alignment.azimuth_single_axis_levelled` (``force``: the mean of the dwells).
     """
+    if strict.levelled_one_gyro(op):
+        return alignment.azimuth_single_axis_levelled(rate[..., :2], force[..., Y], op.gravity,
+                                                      op.horizontal_earth_rate,
+                                                      strict.indexed_full(op), east_half)
     if strict.indexed_full(op):
         return alignment.azimuth_single_axis_indexed(rate[..., :2], force[..., :2], op.gravity,
                                                      op.vertical_earth_rate)
@@ -818,8 +825,9 @@ def estimate_case_azimuth(op: OperatingPoint, rate: np.ndarray, force: np.ndarra
 
 
 def true_case_azimuth(op: OperatingPoint, pitch: np.ndarray, roll: np.ndarray) -> np.ndarray:
-    """What :func:`estimate_case_azimuth` estimates: the case heading, or the case y axis' azimuth."""
-    if strict.indexed_full(op):
+    """What :func:`estimate_case_azimuth` estimates: the case heading (one gyro turned to three
+    or more directions about the case axis), or the sensing axis' azimuth at the first dwell."""
+    if strict.indexed_full(op) and not strict.levelled_one_gyro(op):
         return np.full(np.shape(pitch), simulated_heading(op))
     return true_azimuth(op, pitch, roll)
 

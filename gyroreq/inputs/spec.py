@@ -612,9 +612,6 @@ def _operating_point(alignment: dict[str, Any], latitude: float, gravity: float,
                 "that distance from North-South and first order degrades (see the validity check)")
     procedure = _procedure(alignment, time, configuration, ctx)
     table = alignment.get("table", "case")
-    if table == "levelled" and configuration == "single-axis" and procedure.indexed:
-        raise ctx.error("a levelled table is modelled for a three-axis unit: expected table: case "
-                        "with configuration: single-axis", "alignment.table")
     return OperatingPoint(latitude=latitude, alignment_time=time, max_tilt=tilt,
                           heading=heading,
                           configuration=alignment.get("configuration", "three-axis"),

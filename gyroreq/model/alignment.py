@@ -283,6 +283,32 @@ def indexed_level_rate(rate_xy: np.ndarray, force_xy: np.ndarray, gravity: float
     return level_rate[..., 0], -level_rate[..., 1]
 
 
+def azimuth_single_axis_levelled(components: np.ndarray, force_y: np.ndarray, gravity: float,
+                                 horizontal_rate: float, full: bool,
+                                 east_half: bool | np.ndarray = True) -> np.ndarray:
+    """Azimuth A_y of the sensing (body y) axis at the first dwell, one gyro on a levelled table.
+
+    A turn by β about the local vertical keeps the axis' depression e and moves its azimuth
+    to A_y + β, so dwell p reads m_p = W cos e cos(A_y + β_p) − V sin e + b, that is
+    m_p = a cos β_p − s sin β_p + c with (a, s) = W cos e (cos A_y, sin A_y) and
+    c = b − V sin e the same at every dwell; every accelerometer dwell reads −g sin e.
+    ``components`` (..., ≥ 2): the least-squares (u_x, u_y) = (s, a) of the readings'
+    design [−sin β_p, cos β_p, 1] (:func:`gyroreq.model.dwells.demodulation`, one gyro);
+    ``force_y``: the mean of the accelerometer dwells.
+
+    * ``full`` (three or more directions): A_y = atan2(u_x, u_y), needing neither W nor e;
+    * opposed (0°, 180°): u_y = (m₀ − m₁)/2 = W cos e cos A_y, free of b and of V sin e;
+      cos A_y = u_y/(W cos ê) with sin ê = −f̄_y/g, which is :func:`azimuth_single_axis`
+      without its vertical-rate term; the sign from ``east_half`` (A_y in [0, π]).
+
+    Source: docs/model.md, "Multi-position alignment".
+    """
+    u = np.asarray(components, dtype=float)
+    if full:
+        return np.arctan2(u[..., 0], u[..., 1])
+    return azimuth_single_axis(u[..., 1], force_y, gravity, horizontal_rate, 0.0, east_half)
+
+
 def sensing_axis_azimuth(heading: float | np.ndarray, pitch: float | np.ndarray,
                          roll: float | np.ndarray) -> np.ndarray:
     """True azimuth of the body y axis' horizontal projection (vectorised)."""

@@ -94,7 +94,8 @@ class Linearization:
     """(P, 3, 3): the case-frame mean outputs are Σ_p D_p·m_p (None: one position, D = 1)."""
     leveling: np.ndarray | None = None
     """(cases, 3, 3): the true L = R_y(θ)R_x(γ) of each case, on a levelled table only: there
-    the dwells' truths and the gyro demodulation depend on the case (:meth:`turned`)."""
+    the dwells' truths depend on the case (:meth:`turned`), and so does a triad's gyro
+    demodulation."""
     known_vertical: bool = False
     """Whether the estimator takes the vertical rate as known (x and y gyros only)."""
     gyro_dwell_gradients: np.ndarray | None = None
@@ -125,11 +126,12 @@ class Linearization:
         return replace(self, rate=self.rate @ rz, force=self.force @ rz)
 
     def gyro_demodulation(self, p: int) -> np.ndarray:
-        """D_p of the gyros: (3, 3) shared by every case, or (cases, 3, 3) on a levelled table
-        (Lᵀ·R_z(β_p)·L/P measured; with the vertical rate known the horizontal block
-        M·R₂(β_p)·M⁻¹/P, M the x-y block of Lᵀ; docs/model.md, "Multi-position alignment")."""
+        """D_p of the gyros: (3, 3) shared by every case, or (cases, 3, 3) for a triad on a
+        levelled table (Lᵀ·R_z(β_p)·L/P measured; with the vertical rate known the horizontal
+        block M·R₂(β_p)·M⁻¹/P, M the x-y block of Lᵀ; docs/model.md, "Multi-position
+        alignment"). One gyro has the same least squares on either table."""
         assert self.demodulation is not None
-        if self.leveling is None:
+        if self.leveling is None or self.axes == (Y,):
             return self.demodulation[p]
         n = self.procedure.positions
         if not self.known_vertical:
@@ -230,6 +232,13 @@ def indexed_full(op: OperatingPoint) -> bool:
     return op.configuration == "single-axis" and single_axis_mode(op.procedure) == "full"
 
 
+def levelled_one_gyro(op: OperatingPoint) -> bool:
+    """One gyro turned on a levelled table (about the local vertical): the estimator is
+    :func:`~gyroreq.model.alignment.azimuth_single_axis_levelled`, and what it estimates is
+    the sensing axis' azimuth at the first dwell (docs/model.md, "Multi-position alignment")."""
+    return op.configuration == "single-axis" and op.table == "levelled" and op.procedure.indexed
+
+
 def heading_grid(op: OperatingPoint, algorithm: Algorithm) -> bool:
     """Whether the worst heading is found on a heading grid (no closed-form worst heading):
     the ``atan2`` estimator, and one gyro indexed to three or more directions."""
@@ -306,7 +315,7 @@ def _with_procedure(lin: Linearization, op: OperatingPoint, pitch: np.ndarray,
     if not op.procedure.indexed:
         return replace(lin, known_vertical=known)
     leveling = None
-    if op.table == "levelled" and op.configuration == "three-axis":
+    if op.table == "levelled":
         leveling = alignment.rot_y(pitch) @ alignment.rot_x(roll)
     return replace(lin, procedure=op.procedure, known_vertical=known, leveling=leveling,
                    demodulation=demodulation(op.procedure, op.configuration))
@@ -337,11 +346,13 @@ def _linearize_case_frame(op: OperatingPoint, heading: np.ndarray, p: np.ndarray
                           ) -> Linearization:
     """The gradients with respect to the case-frame (demodulated) mean outputs; ``earth``: the
     horizontal and vertical Earth rates W, V of each case (default: ``op``'s, at every case)."""
-    if indexed_full(op):
-        return _linearize_single_axis_indexed(op, rate, force)
     w_h: float | np.ndarray
     v: float | np.ndarray
     w_h, v = (op.horizontal_earth_rate, op.vertical_earth_rate) if earth is None else earth
+    if levelled_one_gyro(op):
+        return _linearize_single_axis_levelled(op, heading, p, r, rate, force, w_h)
+    if indexed_full(op):
+        return _linearize_single_axis_indexed(op, rate, force)
     if op.configuration == "single-axis":
         return _linearize_single_axis(op, heading, p, r, rate, force, w_h, v)
     g = op.gravity
@@ -440,6 +451,31 @@ def _linearize_single_axis(op: OperatingPoint, heading: np.ndarray, pitch: np.nd
     d_elevation = -1.0 / (g * cos_e)
     accel_gradient = np.stack([zero, -(v / w_h + cos_a * sin_e / cos_e) * d_elevation / sin_a, zero], -1)
     return Linearization(gyro_gradient, accel_gradient, rate, force, (Y,),
+                         GYRO_SKEWS_SINGLE_AXIS, ACCEL_SKEWS_SINGLE_AXIS, "arcsin-arccos")
+
+
+def _linearize_single_axis_levelled(op: OperatingPoint, heading: np.ndarray, pitch: np.ndarray,
+                                    roll: np.ndarray, rate: np.ndarray, force: np.ndarray,
+                                    w_h: float | np.ndarray) -> Linearization:
+    """Gradients of :func:`~gyroreq.model.alignment.azimuth_single_axis_levelled` in the
+    demodulated (u_x, u_y) (rows x, y of the gyro gradient) and the mean f_y.
+
+    Opposed directions: cos A_y = u_y/(W cos ê), the single-axis estimator without its
+    vertical-rate term, so the gradients of :func:`_linearize_single_axis` with V = 0:
+    δA_y = −δu_y/(W cos e sin A_y) − cos A_y tan e·δe/sin A_y, δe = −δf̄_y/(g cos e).
+    Three or more directions: A_y = atan2(u_x, u_y) with (u_x, u_y) = W cos e (sin A_y,
+    cos A_y), so ∂A_y/∂u_x = cos A_y/(W cos e), ∂A_y/∂u_y = −sin A_y/(W cos e), and the
+    accelerometer is not used. A_y and e are those of the first dwell (docs/model.md,
+    "Multi-position alignment").
+    """
+    if not indexed_full(op):
+        return _linearize_single_axis(op, heading, pitch, roll, rate, force, w_h, 0.0)
+    cos_e = np.sqrt(1.0 - (force[:, Y] / op.gravity) ** 2)
+    azimuth = alignment.sensing_axis_azimuth(heading, pitch, roll)
+    scale = 1.0 / (w_h * cos_e)
+    zero = np.zeros_like(cos_e)
+    gyro_gradient = np.stack([np.cos(azimuth) * scale, -np.sin(azimuth) * scale, zero], -1)
+    return Linearization(gyro_gradient, np.zeros_like(gyro_gradient), rate, force, (Y,),
                          GYRO_SKEWS_SINGLE_AXIS, ACCEL_SKEWS_SINGLE_AXIS, "arcsin-arccos")
 
 
@@ -648,10 +684,15 @@ def accel_velocity_random_walk(lin: Linearization, op: OperatingPoint,
 def indexing_angle_error(lin: Linearization, op: OperatingPoint, options: ModelOptions) -> np.ndarray:
     """Indexing angle error ε (rad, 1σ per stop): the sensor stops at β + ε, so it reads
     R_z(−ε)·(ω_b, f_b) ≈ (ω_b, f_b) − ε·ẑ×(ω_b, f_b): δω̃ = (ω_b,y, −ω_b,x, 0) and likewise
-    δf̃, one component; time law ``stop`` (none without a turn)."""
+    δf̃, one component; time law ``stop`` (none without a turn). On a levelled table the
+    turn axis is the local vertical, in body axes u = Lᵀ·ẑ: δω̃ = −ε·u×ω_b, and δf̃ = 0
+    (f_b = −g·u is along it; docs/model.md, "Multi-position alignment")."""
     out = np.zeros((lin.cases, 1, 6))
-    for offset, truth in ((0, lin.rate), (3, lin.force)):
-        turned = np.stack([truth[:, Y], -truth[:, X], np.zeros(lin.cases)], -1)
+    axis = (np.broadcast_to([0.0, 0.0, 1.0], (lin.cases, 3)) if lin.leveling is None
+            else lin.leveling[:, 2, :])
+    pairs = ((0, lin.rate), (3, lin.force)) if lin.leveling is None else ((0, lin.rate),)
+    for offset, truth in pairs:
+        turned = -np.cross(axis, truth)
         for k in lin.axes:
             out[:, 0, offset + k] = turned[:, k]
     return out
@@ -1032,11 +1073,12 @@ def sensitivities_over_latitude(op: OperatingPoint, options: ModelOptions,
     for all latitudes at once (:func:`_linearize_stack`), as :func:`evaluation` refines for
     one latitude. One gyro indexed to three or more directions (a linearisation by central
     differences of a nonlinear estimator, not exactly of that form) and fewer than four
-    latitudes are evaluated one by one.
+    latitudes are evaluated one by one (on a levelled table its estimator has closed-form
+    gradients, :func:`_linearize_single_axis_levelled`, and the basis applies).
     """
     lats = np.asarray(latitudes, dtype=float).reshape(-1)
     ops = [op.with_(latitude=float(phi)) for phi in lats]
-    if indexed_full(op) or len(ops) < 4:
+    if (indexed_full(op) and not levelled_one_gyro(op)) or len(ops) < 4:
         return np.array([sensitivities(o, options) for o in ops]).reshape(len(ops), len(TERM_IDS))
     algorithm = estimator(op, options)
     times = np.array([op.alignment_time])
@@ -1069,7 +1111,7 @@ def latitude_basis(op: OperatingPoint, options: ModelOptions,
     a truth turned (ω̃ rows take ω_b, f_b or 1, f̃ rows f_b or 1; "Error terms"), so each
     coefficient is of that form. A, B, C from the coefficients at (φ, Ω) = (0, Ω), (0, 2Ω)
     and (45°, Ω). Assumes a linearisation in closed form (not one gyro indexed to three or
-    more directions, :func:`indexed_full`).
+    more directions on the case axis, :func:`indexed_full`).
     """
     timeless = _timeless(op)
     ops = (timeless.with_(latitude=0.0), timeless.with_(latitude=0.0, earth_rate=2 * op.earth_rate),
@@ -1199,6 +1241,7 @@ def _refined(op: OperatingPoint, algorithm: Algorithm, first: tuple[float, ...],
     leveling = gradients = None
     if lin.leveling is not None:
         leveling = np.concatenate([part.lin.leveling for part in parts])
+    if lin.gyro_dwell_gradients is not None:
         gradients = np.concatenate([part.lin.gyro_dwell_gradients for part in parts], axis=1)
     return case_list, replace(lin, gyro_gradient=arrays[0], accel_gradient=arrays[1],
                               rate=arrays[2], force=arrays[3], leveling=leveling,

@@ -30,6 +30,7 @@ from typing import Literal
 import numpy as np
 
 from gyroreq.model import alignment, strict
+from gyroreq.model.dwells import demodulation
 from gyroreq.model.operating_point import ModelOptions, OperatingPoint, estimator
 from gyroreq.terms import TERM_BY_ID, TERM_IDS
 
@@ -161,9 +162,10 @@ def check(op: OperatingPoint, options: ModelOptions, values_si: np.ndarray) -> V
 
 
 def _dwelled(op: OperatingPoint) -> bool:
-    """A turned triad: the exact estimator is run on the dwell means
-    (:func:`gyroreq.model.alignment.azimuth_from_dwells`)."""
-    return op.procedure.indexed and op.configuration == "three-axis"
+    """A turned triad, or one gyro on a levelled table: the exact estimator is run on the dwell
+    means (:func:`gyroreq.model.alignment.azimuth_from_dwells`, or :func:`_one_gyro_dwells`)."""
+    return op.procedure.indexed and (op.configuration == "three-axis"
+                                     or strict.levelled_one_gyro(op))
 
 
 def _evaluate(op: OperatingPoint, algorithm: str, case: strict.Case, outputs: np.ndarray,
@@ -184,6 +186,9 @@ def _evaluate(op: OperatingPoint, algorithm: str, case: strict.Case, outputs: np
 def _evaluate_dwells(op: OperatingPoint, algorithm: str, case: strict.Case, outputs: np.ndarray,
                      shift: np.ndarray, first_order: float, truth: float, term_id: str) -> TermCheck:
     """:func:`_evaluate` of a turned triad: the procedure's estimator on the dwell means."""
+    if op.configuration == "single-axis":
+        return _one_gyro_dwells(op, outputs, shift, first_order, truth, term_id)
+
     def level(values: np.ndarray) -> np.ndarray:
         return alignment.dwell_level_rate(values[:, :3], values[:, 3:], op.procedure.angles,
                                           op.gravity, op.vertical_earth_rate, algorithm, op.table,
@@ -203,6 +208,37 @@ def _evaluate_dwells(op: OperatingPoint, algorithm: str, case: strict.Case, outp
         estimate = alignment.azimuth_atan2(est_level)
     else:
         estimate = alignment.azimuth_from_level_rate(est_level, w_h, branch)
+    return TermCheck(term_id, first_order, float(alignment.wrap_angle(np.asarray(estimate - truth))),
+                     error)
+
+
+def _one_gyro_dwells(op: OperatingPoint, outputs: np.ndarray, shift: np.ndarray,
+                     first_order: float, truth: float, term_id: str) -> TermCheck:
+    """:func:`_evaluate` of one gyro on a levelled table: the dwells' y readings demodulated
+    (:func:`gyroreq.model.dwells.demodulation`), the accelerometer dwells averaged, and
+    :func:`gyroreq.model.alignment.azimuth_single_axis_levelled`. |δω_h|: the change of the
+    solved W cos e (sin A_y, cos A_y) (three or more directions), or W × the change of the
+    arccos argument u_y/(W cos ê) (opposed; beyond ±1 it reaches W)."""
+    full = strict.indexed_full(op)
+    d = demodulation(op.procedure, op.configuration)[:, :2, 1]             # (P, 2): u_x, u_y
+    w_h = op.horizontal_earth_rate
+
+    def components(values: np.ndarray) -> tuple[np.ndarray, float, float]:
+        u = values[:, 1] @ d
+        sin_e = float(np.clip(-np.mean(values[:, 4]) / op.gravity, -1.0, 1.0))
+        cos_e = math.sqrt(1.0 - sin_e**2)
+        arg = math.inf if cos_e == 0.0 else float(u[1]) / (w_h * cos_e)
+        return u, float(np.mean(values[:, 4])), arg
+
+    (u0, _, arg0), (u1, f1, arg1) = components(outputs), components(outputs + shift)
+    if full:
+        error = float(np.hypot(*(u1 - u0)))
+    else:
+        error = math.inf if abs(arg1) > 1.0 else w_h * abs(arg1 - arg0)
+    if error >= w_h:
+        return TermCheck(term_id, first_order, None, error)
+    estimate = alignment.azimuth_single_axis_levelled(u1, np.asarray(f1), op.gravity, w_h, full,
+                                                      east_half=truth >= 0)
     return TermCheck(term_id, first_order, float(alignment.wrap_angle(np.asarray(estimate - truth))),
                      error)
 
@@ -261,7 +297,8 @@ def _estimate(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.nd
 
 def _true_azimuth(op: OperatingPoint, case_list: Sequence[strict.Case]) -> np.ndarray:
     heading = np.array([c.heading for c in case_list])
-    if op.configuration == "three-axis" or strict.indexed_full(op):
+    if op.configuration == "three-axis" or (strict.indexed_full(op)
+                                            and not strict.levelled_one_gyro(op)):
         return heading
     return alignment.sensing_axis_azimuth(heading, np.array([c.pitch for c in case_list]),
                                           np.array([c.roll for c in case_list]))
