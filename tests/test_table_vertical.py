@@ -323,7 +323,7 @@ MODEL
     ("three-axis", "vertical_rate: assumed", "", "alignment.vertical_rate"),
     ("three-axis", "vertical_rate: 1", "", "alignment.vertical_rate"),
     ("single-axis", "vertical_rate: measured", "", "alignment.vertical_rate"),
-    ("single-axis", "table: levelled", "", "alignment.table"),
+    ("single-axis", "table: vertical", "", "alignment.table"),
 ])
 def test_bad_table_or_vertical_rate_exit_2_with_one_line(tmp_path, capsys, config, extra, model,
                                                          field):

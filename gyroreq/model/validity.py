@@ -223,18 +223,15 @@ def _one_gyro_dwells(op: OperatingPoint, outputs: np.ndarray, shift: np.ndarray,
     d = demodulation(op.procedure, op.configuration)[:, :2, 1]             # (P, 2): u_x, u_y
     w_h = op.horizontal_earth_rate
 
-    def components(values: np.ndarray) -> tuple[np.ndarray, float, float]:
-        u = values[:, 1] @ d
-        sin_e = float(np.clip(-np.mean(values[:, 4]) / op.gravity, -1.0, 1.0))
-        cos_e = math.sqrt(1.0 - sin_e**2)
-        arg = math.inf if cos_e == 0.0 else float(u[1]) / (w_h * cos_e)
-        return u, float(np.mean(values[:, 4])), arg
+    def reading(values: np.ndarray) -> tuple[np.ndarray, float, float]:
+        """(u_x, u_y), f̄_y and the opposed estimator's arccos argument u_y/(W cos ê)."""
+        u, force = values[:, 1] @ d, float(np.mean(values[:, 4]))
+        cos_e = math.sqrt(1.0 - min(1.0, (force / op.gravity) ** 2))
+        return u, force, (math.inf if cos_e == 0.0 else float(u[1]) / (w_h * cos_e))
 
-    (u0, _, arg0), (u1, f1, arg1) = components(outputs), components(outputs + shift)
-    if full:
-        error = float(np.hypot(*(u1 - u0)))
-    else:
-        error = math.inf if abs(arg1) > 1.0 else w_h * abs(arg1 - arg0)
+    (u0, _, arg0), (u1, f1, arg1) = reading(outputs), reading(outputs + shift)
+    error = (float(np.hypot(*(u1 - u0))) if full
+             else math.inf if abs(arg1) > 1.0 else w_h * abs(arg1 - arg0))
     if error >= w_h:
         return TermCheck(term_id, first_order, None, error)
     estimate = alignment.azimuth_single_axis_levelled(u1, np.asarray(f1), op.gravity, w_h, full,
