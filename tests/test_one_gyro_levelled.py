@@ -14,7 +14,10 @@ vertical, C_nb,p = R_z(β_p)·C_nb,0. Derived here apart from the package:
   (0 when level), the angle random walk N/(W cos e |sin A_y| √(2T_d)) and the angle error
   ε/2; with four directions the random walk N/(W cos e √(P·T_d/2)), the angle error
   (1/2)·√(2cos⁴A_y + sin⁴A_y)·ε, and the gyro scale factor and every accelerometer term 0;
-* the exact check (:mod:`gyroreq.model.validity`) on the dwells agrees with first order;
+* the batches over latitude and time give the point-by-point figures;
+* the exact check (:mod:`gyroreq.model.validity`) on the dwells agrees with first order, and
+  finds the impossible (an arccos argument beyond 1, a dwell's noise beyond W);
+* the simulator, deterministic runs tilted 5°: the exact estimate of the turned attitudes;
 * the simulator against the analytic σ, term by term (sampling error stated below);
 * the bundled north finder (specs/north-finder.yaml) on its levelled table: numbers and
   readiness against the case-axis table;
@@ -209,6 +212,21 @@ def test_triad_angle_error_on_a_levelled_table_is_a_turn_about_the_vertical():
                             procedure=named_procedure("2", 10.0), table="levelled",
                             vertical=vertical)  # type: ignore[arg-type]
         assert sensitivity(op, "indexing.angle_error") == pytest.approx(0.5, rel=1e-9), vertical
+
+
+@pytest.mark.parametrize("name", ["2", "4"])
+def test_batches_over_latitude_and_time_are_the_point_by_point_figures(name):
+    """The latitude basis (A/W + B + C·V/W) and the time batch hold for this estimator too:
+    every figure to 1e-12 relative of :func:`strict.sensitivities` at each point."""
+    op = op_at(name, tilt=3 * DEG, heading=None)
+    latitudes = np.radians([0.0, 20.0, 40.0, 60.0, 75.0])
+    batch = strict.sensitivities_over_latitude(op, RSS, latitudes)
+    one = np.array([strict.sensitivities(op.with_(latitude=float(phi)), RSS) for phi in latitudes])
+    np.testing.assert_allclose(batch, one, rtol=1e-12, atol=0.0)
+    times = np.array([300.0, 600.0, 1200.0])
+    batch = strict.sensitivities_over_time(op, RSS, times)
+    one = np.array([strict.sensitivities(op.with_(alignment_time=float(t)), RSS) for t in times])
+    np.testing.assert_allclose(batch, one, rtol=1e-12, atol=0.0)
 
 
 # --------------------------------------------------------------------------- the exact check
