@@ -21,6 +21,7 @@ vertical, C_nb,p = R_z(β_p)·C_nb,0. Derived here apart from the package:
 * the simulator against the analytic σ, term by term (sampling error stated below);
 * the bundled north finder (specs/north-finder.yaml) on its levelled table: numbers and
   readiness against the case-axis table;
+* the simulation report says the unit turns about the vertical (en, ru, uk);
 * bad input: directions that separate nothing are refused, one line, exit 2.
 
 Also: on a levelled table the stop's angle error is a turn about the vertical, so a triad's
@@ -411,6 +412,22 @@ def test_north_finder_levelled_report_says_so(tmp_path):
                  "alignment.table=levelled", "-o", str(out)]) == 0
     text = out.read_text(encoding="utf-8")
     assert "turned about the local vertical (levelled table)" in text
+
+
+@pytest.mark.parametrize(("fmt", "lang", "phrase"), [
+    ("md", "en", "turns the unit about the local vertical (levelled table) between dwells"),
+    ("md", "ru", "блок поворачивается вокруг местной вертикали (горизонтированный стол) между"),
+    ("md", "uk", "блок повертається навколо місцевої вертикалі (горизонтований стіл) між"),
+    ("tex", "en", "turns the unit about the local vertical (levelled table) between dwells"),
+])
+def test_simulation_report_names_the_levelled_table(tmp_path, fmt, lang, phrase):
+    out = tmp_path / f"sim.{fmt}"
+    code = main(["simulate", str(ROOT / "specs" / "north-finder.yaml"), "--set",
+                 "alignment.table=levelled", "--runs", "20", "--rate", "0.2", "--format", fmt,
+                 "--lang", lang, "-o", str(out), *(["--standalone"] if fmt == "tex" else [])])
+    assert code in (0, 1)
+    text = out.read_text(encoding="utf-8")
+    assert phrase in text and "case z axis" not in text and "оси z корпуса" not in text
 
 
 # --------------------------------------------------------------------------- bad input
