@@ -26,8 +26,8 @@ Physics, one small function each:
 * averaging over T and the alignment algorithm: :func:`simulate_runs`;
 * a multi-position procedure (``op.procedure.indexed``, docs/model.md "Multi-position
   alignment" and :mod:`gyroreq.model.dwells`): one continuous record from turn-on, the unit
-  turned about the case z axis (or, on a levelled table, the vertical) between dwells, the
-  samples of each turn discarded, each dwell averaged by its own counter readings, the dwells demodulated with the commanded
+  turned about the table's axis between dwells, the samples of each turn discarded, each
+  dwell averaged by its own counter readings, the dwells demodulated with the commanded
   angles and the procedure's estimator run: :func:`simulate_indexed_runs`. The drifts and
   bias walks run on through the turns (the walks' state is carried from dwell to dwell,
   :func:`dwell_output`), the turntable's errors (``indexing.angle_error`` per stop,
