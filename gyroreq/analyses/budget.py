@@ -16,13 +16,17 @@ from gyroreq.analyses.confidence import probability_within
 from gyroreq.model import ModelOptions, OperatingPoint, sensitivities, validity
 from gyroreq.model.combination import combine_rss, combine_sum, contributions, variance_shares
 from gyroreq.model.operating_point import READINGS
-from gyroreq.model.validity import RELATIVE_LIMIT, TOTAL_LIMIT, Validity
+from gyroreq.model.validity import IMPOSSIBLE_FRACTION_LIMIT, RELATIVE_LIMIT, TOTAL_LIMIT, Validity
 from gyroreq.numbers import format_number
+from gyroreq.report.i18n import Translator
 from gyroreq.solve.sensitivities import spec_sensitivities
 from gyroreq.terms import TERMS
 
 if TYPE_CHECKING:
     from gyroreq.inputs.spec import Requirement, Spec
+
+ENGLISH = Translator("en")
+"""The program's sentences in documents are written in English (the reports translate them)."""
 
 @dataclass(frozen=True)
 class TermResult:
@@ -88,7 +92,7 @@ class BudgetResult:
     @property
     def impossible(self) -> bool:
         """Gyrocompassing cannot work with these errors (docs/model.md, "Validity")."""
-        return self.validity is not None and self.validity.status == "impossible"
+        return self.validity is not None and self.validity.impossible
 
     @property
     def met(self) -> bool | None:
@@ -154,7 +158,10 @@ def compute_budget(spec: Spec) -> BudgetResult:
             value_si=float(values[i]), sensitivity_si=float(sens[i]),
             azimuth_error=float(errors[i]), share=float(shares[i]),
             sigma_error=float(sigma_errors[i]), bound_error=float(bound_errors[i])))
-    checked = validity.check(spec.op, spec.options, values)
+    checked = validity.check(spec.op, spec.options, values, level=spec.sigma,
+                             uniform=[g is not None and g.sigma == "bound"
+                                      for g in (spec.sensors.get(t.id) for t in TERMS)],
+                             combine=spec.requirement.combine if spec.requirement else "rss")
     return BudgetResult(name=spec.name, notes=spec.notes, file=spec.file, op=spec.op,
                         options=spec.options, gravity_source=spec.gravity_source,
                         requirement=spec.requirement, terms=rows,
@@ -203,13 +210,22 @@ def validity_reason(checked: Validity, op: OperatingPoint, given: Mapping[str, A
         e = math.degrees(checked.total.horizontal_rate_error) * 3600
         return (f"gyrocompassing impossible: the errors together give a horizontal-rate error of "
                 f"{format_number(e)} °/h ≥ horizontal Earth rate {format_number(w_deg_h)} °/h {where}")
+    if checked.status == "gyrocompassing_impossible":
+        return ENGLISH("s_impossible_fraction", num=format_number(100 * checked.impossible_fraction),
+                       num2=format_number(w_deg_h), num3=format_number(math.degrees(op.latitude)),
+                       num4=format_number(100 * IMPOSSIBLE_FRACTION_LIMIT))
     if checked.status == "first_order_invalid":
         parts = []
         for tid in checked.invalid_terms:
             ratio = checked.terms[tid].ratio
             parts.append(f"{tid} (exact/first order {format_number(ratio)})" if ratio is not None else tid)
         total = checked.total
-        if total.first_order > TOTAL_LIMIT or (total.exact is not None and abs(total.exact) > TOTAL_LIMIT):
+        people = checked.population
+        if checked.combine == "rss":
+            if not people.agrees:
+                parts.append(ENGLISH("s_first_order_population", num=format_number(people.ratio))
+                             if people.ratio is not None else ENGLISH("s_first_order_population_plain"))
+        elif total.first_order > TOTAL_LIMIT or (total.exact is not None and abs(total.exact) > TOTAL_LIMIT):
             parts.append(f"the worst-sign total {format_number(math.degrees(total.first_order))}° "
                          "exceeds 5°")
         elif total.ratio is not None and abs(total.ratio - 1) > RELATIVE_LIMIT:

@@ -360,8 +360,9 @@ class CandidateResult:
 
     @property
     def impossible(self) -> bool:
-        """Gyrocompassing impossible with this unit (its horizontal-rate error reaches W)."""
-        return self.validity is not None and self.validity.status == "impossible"
+        """Gyrocompassing impossible with this unit (its horizontal-rate error reaches W, or
+        does for more than 1 % of the units: docs/model.md, "Validity")."""
+        return self.validity is not None and self.validity.impossible
 
     @property
     def total(self) -> float:
@@ -541,12 +542,15 @@ def _assess(candidate: Candidate, sens: list[np.ndarray], tolerances: Tolerances
         azimuth_errors=tuple(float(abs(e[i])) for e in errors),
         tolerance_si=None if tol is None or math.isnan(tol[i]) else float(tol[i]), share=float(shares[i]))
         for i, t in enumerate(TERMS) if t.core or given[i]]
-    checked = validity.check(scenario_list[binding].op, spec.options, values)
+    checked = validity.check(scenario_list[binding].op, spec.options, values, level=requirement.sigma,
+                             uniform=[v is not None and v.level == "bound"
+                                      for v in (candidate.value(t.id) for t in TERMS)],
+                             combine=requirement.combine)
     sigma_total = float(combine_rss(contributions(
         sensitivities(scenario_list[binding].op, reading_options(spec.options, "sigma")), values)))
-    probability = None if checked.status == "impossible" else \
+    probability = None if checked.impossible else \
         probability_within(sigma_total / requirement.sigma, requirement.azimuth)
-    ready = None if checked.status == "impossible" else readiness_time(
+    ready = None if checked.impossible else readiness_time(
         [s.op for s in scenario_list], spec.options, values, requirement.azimuth,
         requirement.combine, laws)
     given_values = {tid: v for t in TERMS if (v := candidate.value(tid := t.id)) is not None}

@@ -555,17 +555,13 @@ CANCELLED = 1e-12
 """A demodulated sum below this fraction of the sum of its dwells' magnitudes is a cancellation."""
 
 
-def perturbation(lin: Linearization, op: OperatingPoint, options: ModelOptions,
-                 term_id: str) -> np.ndarray:
-    """P_k of one term: (cases, components, 6), the case-frame mean outputs' change per unit.
+def perturbation_factors(lin: Linearization, op: OperatingPoint, options: ModelOptions,
+                         term_id: str) -> np.ndarray:
+    """P_kr of one term: (cases, components, r, 6), P_kr = Σ_p L_pr·D_p·P_k(p) per unit.
 
-    The term's function gives the body-frame change at each dwell p (its truths
-    R_z(β_p)ᵀ·(ω_c, f_c)); the demodulation D_p carries it to the case frame and the term's
-    time law L (P × r, :func:`~gyroreq.model.procedure.time_factors`) weights the dwells:
-    P_kr = Σ_p L_pr·D_p·P_k(p). With r > 1 independent factors, the component's realising
-    change is Σ_r z_r·P_kr with z_r = c_kr/‖c_k‖ (so G·P_k = ‖c_k‖, the RSS over the factors)
-    or, for pulse counts under a worst-sign rule, z_r = sign c_kr (Σ_r |c_kr|). One
-    position: P_k = L·P_k(1), the familiar factors.
+    Each of the r columns of the time law L is an independent unit variable (one factor for
+    one position); :func:`perturbation` combines them into the realising change of each
+    component, the population of :mod:`gyroreq.model.validity` draws them one by one.
     """
     term = TERM_BY_ID[term_id]
     function = TERM_FUNCTIONS[term_id]
@@ -581,6 +577,23 @@ def perturbation(lin: Linearization, op: OperatingPoint, options: ModelOptions,
     assert total is not None and scale is not None
     if op.procedure.indexed:  # what cancels, cancels exactly (not to 1e-16 of rounding)
         total = np.where(np.abs(total) <= CANCELLED * scale, 0.0, total)
+    return total
+
+
+def perturbation(lin: Linearization, op: OperatingPoint, options: ModelOptions,
+                 term_id: str) -> np.ndarray:
+    """P_k of one term: (cases, components, 6), the case-frame mean outputs' change per unit.
+
+    The term's function gives the body-frame change at each dwell p (its truths
+    R_z(β_p)ᵀ·(ω_c, f_c)); the demodulation D_p carries it to the case frame and the term's
+    time law L (P × r, :func:`~gyroreq.model.procedure.time_factors`) weights the dwells:
+    P_kr = Σ_p L_pr·D_p·P_k(p). With r > 1 independent factors, the component's realising
+    change is Σ_r z_r·P_kr with z_r = c_kr/‖c_k‖ (so G·P_k = ‖c_k‖, the RSS over the factors)
+    or, for pulse counts under a worst-sign rule, z_r = sign c_kr (Σ_r |c_kr|). One
+    position: P_k = L·P_k(1), the familiar factors.
+    """
+    term = TERM_BY_ID[term_id]
+    total = perturbation_factors(lin, op, options, term_id)
     if total.shape[2] == 1:
         return total[:, :, 0, :]
     c = np.einsum("ckrm,cm->ckr", total, lin.gradient)

@@ -4,17 +4,23 @@ For each term, at the case (attitude, heading, branch) where its first-order eff
 is largest, the error is applied at its stated value with the worst signs (the
 component weights of :func:`gyroreq.model.strict.component_weights`, whose
 first-order effect is exactly the term's figure), and the noise-free estimator of
-:mod:`gyroreq.model.alignment` is evaluated on the perturbed mean outputs. The same
-is done for all terms together at the case where their linear sum is largest.
+:mod:`gyroreq.model.alignment` is evaluated on the perturbed mean outputs. The total is
+checked on the reading the requirement combines by: ``rss`` (the σ reading's total, the
+population's kσ) by the population of units (:func:`population`: every per-axis component
+an independent draw of its declared distribution), ``sum`` by all terms together at the case
+where their worst-sign linear sum is largest.
 
-Three outcomes (docs/model.md, "Validity"):
+Four outcomes (docs/model.md, "Validity"):
 
-* ``impossible``: the horizontal-rate error reaches the horizontal Earth rate
-  W = Ω cos φ (|δω_h| ≥ W; a gyro bias of the order of W, for instance). The
-  estimated horizontal rate may then point anywhere: no azimuth error means anything.
+* ``impossible``: a term alone at its stated value (for ``sum`` also the worst-sign total)
+  moves the horizontal-rate reading by |δω_h| ≥ W = Ω cos φ (a gyro bias of the order of W,
+  for instance). The estimated horizontal rate may then point anywhere.
+* ``gyrocompassing_impossible``: more than :data:`IMPOSSIBLE_FRACTION_LIMIT` (1 %) of the
+  population of units have a horizontal-rate error that leaves their azimuth undetermined
+  (:func:`undetermined`): no azimuth error figure describes such a population.
 * ``first_order_invalid``: the exact and the first-order error differ by more than
-  :data:`RELATIVE_LIMIT` (10 %) for a term or the total, or the total exceeds
-  :data:`TOTAL_LIMIT` (5°).
+  :data:`RELATIVE_LIMIT` (10 %) for a term or for the total (``rss``: population RMS;
+  ``sum``: the worst-sign total, which must also stay within :data:`TOTAL_LIMIT`, 5°).
 * ``valid`` otherwise.
 
 Pure functions of SI floats and arrays; no units, no I/O.
@@ -33,13 +39,43 @@ from gyroreq.model import alignment, strict
 from gyroreq.model.operating_point import ModelOptions, OperatingPoint, estimator
 from gyroreq.terms import TERM_BY_ID, TERM_IDS
 
-Status = Literal["valid", "first_order_invalid", "impossible"]
+Status = Literal["valid", "first_order_invalid", "gyrocompassing_impossible", "impossible"]
+IMPOSSIBLE_STATUSES: tuple[Status, ...] = ("impossible", "gyrocompassing_impossible")
+"""The statuses under which no azimuth error is given and no requirement is met."""
+Distribution = Literal["normal", "uniform", "triangular"]
+Combine = Literal["rss", "sum"]
 
 RELATIVE_LIMIT = 0.10
 """|exact/first-order − 1| above which first order is declared invalid."""
 
 TOTAL_LIMIT = math.radians(5.0)
-"""A total beyond 5° is outside the small-angle domain whatever the ratio says."""
+"""A worst-sign total beyond 5° is outside the small-angle domain whatever its ratio says."""
+
+IMPOSSIBLE_FRACTION_LIMIT = 0.01
+"""The fraction of units with an undetermined azimuth above which gyrocompassing is impossible
+for the population (status ``gyrocompassing_impossible``)."""
+
+POPULATION_UNITS = 2**14
+"""Units drawn for the population RMS of the exact estimator (:func:`population_rms`)."""
+POPULATION_SEED = 20_170_101
+"""Their fixed seed: the check gives the same figures on every run."""
+
+ANGLE_NODES = 256
+"""Nodes of the trapezoidal rule over the polar angle of the impossible fraction."""
+SEARCH_NODES = 64
+"""The same when only searching the case where the fraction is largest."""
+SHIFT_NODES = 512
+"""Points of the low-discrepancy rule over the uniform and triangular components."""
+CORE_FLOOR = 1e-3
+"""A floor on the normal core's standard deviation, × W (keeps a degenerate core invertible;
+it moves the fraction by the order of its square, 10⁻⁶)."""
+NEGLIGIBLE_SHARE = 1e-4
+"""A uniform or triangular component below this share of the reading's variance is taken as
+normal of the same variance."""
+
+VARIANCE: dict[Distribution, float] = {"normal": 1.0, "uniform": 1.0 / 3.0, "triangular": 1.0 / 6.0}
+"""Variance of each unit variable: N(0, 1); U(−1, 1); the difference of two U(0, 1) (a pulse
+count's error, in pulses)."""
 
 
 @dataclass(frozen=True)
@@ -72,14 +108,68 @@ class TermCheck:
 
 
 @dataclass(frozen=True)
+class Population:
+    """The population of units (docs/model.md, "Validity"): every per-axis component of every
+    given term an independent draw of its distribution (a kσ value: normal of σ = value/k; a
+    bound ±a: uniform; a pulse value: the count's error, triangular over ±1 pulse).
+
+    ``impossible_fraction``: the share of units whose horizontal-rate error leaves the azimuth
+    undetermined (:func:`undetermined`), at ``fraction_case``, the case where it is largest.
+    ``rms_first_order`` (rad): the first-order RMS azimuth error of all terms together at
+    ``case``, the case where it is largest (the σ reading's RSS at one case, 1σ);
+    ``rms_exact`` (rad) the exact estimator's RMS there, ``ratio`` exact/first order from
+    :data:`POPULATION_UNITS` units with its binomial-free sampling standard error
+    ``ratio_standard_error`` (delta method on the same units, :func:`population_rms`).
+    """
+
+    impossible_fraction: float
+    fraction_case: strict.Case | None
+    rms_first_order: float
+    rms_exact: float | None
+    ratio: float | None
+    ratio_standard_error: float
+    case: strict.Case | None
+    units: int
+
+    @property
+    def agrees(self) -> bool:
+        """Population RMS exact and first order within :data:`RELATIVE_LIMIT` (no terms: agree)."""
+        if self.rms_first_order == 0:
+            return True
+        return self.ratio is not None and abs(self.ratio - 1.0) <= RELATIVE_LIMIT
+
+
+NO_POPULATION = Population(0.0, None, 0.0, 0.0, None, 0.0, None, 0)
+"""The population without any error term: every unit exact."""
+
+
+@dataclass(frozen=True)
 class Validity:
-    """The validity of a budget: status, the per-term checks and the worst-sign total."""
+    """The validity of a budget: status, the per-term checks, the worst-sign total and the
+    population; ``combine`` says which of the two totals the status was judged on."""
 
     status: Status
     horizontal_rate: float
     terms: dict[str, TermCheck]
     total: TermCheck
     algorithm: str
+    population: Population = NO_POPULATION
+    combine: Combine = "sum"
+
+    @property
+    def impossible(self) -> bool:
+        """Whether gyrocompassing is impossible (at the stated values or for the population)."""
+        return self.status in IMPOSSIBLE_STATUSES
+
+    @property
+    def impossible_fraction(self) -> float:
+        """The share of units whose azimuth is undetermined (:class:`Population`)."""
+        return self.population.impossible_fraction
+
+    @property
+    def impossible_fraction_limit(self) -> float:
+        """:data:`IMPOSSIBLE_FRACTION_LIMIT`, for the documents (which do not import the model)."""
+        return IMPOSSIBLE_FRACTION_LIMIT
 
     @property
     def impossible_terms(self) -> list[str]:
@@ -91,14 +181,31 @@ class Validity:
         """Terms whose exact error differs from first order by more than 10 % (or undefined)."""
         return [t.id for t in self.terms.values() if not t.agrees]
 
+    @property
+    def total_agrees(self) -> bool:
+        """The judged total holds to first order: ``rss`` the population RMS within 10 %;
+        ``sum`` the worst-sign total within 10 % and within 5° (first order and exact)."""
+        if self.combine == "rss":
+            return self.population.agrees
+        total = self.total
+        return total.agrees and total.first_order <= TOTAL_LIMIT \
+            and (total.exact is None or abs(total.exact) <= TOTAL_LIMIT)
 
-def check(op: OperatingPoint, options: ModelOptions, values_si: np.ndarray) -> Validity:
-    """Evaluate the modelled estimator exactly for each given term and for all together.
 
-    ``values_si`` in TERMS order (0 = not given). The estimator is the one the
-    sensitivities describe (:func:`~gyroreq.model.operating_point.estimator`): for
-    ``form: paper`` the paper's arcsin-arccos, linearised by ``strict`` for the
-    comparison (the paper's closed forms approximate that same linearisation).
+def check(op: OperatingPoint, options: ModelOptions, values_si: np.ndarray, *,
+          level: float = 1.0, uniform: Sequence[bool] | np.ndarray | None = None,
+          combine: Combine = "rss") -> Validity:
+    """Evaluate the modelled estimator exactly for each given term, for all together and
+    for the population of units.
+
+    ``values_si`` in TERMS order (0 = not given), at statistical level ``level`` (the
+    requirement's k: the population's 1σ is value/k); ``uniform`` marks the terms given as a
+    bound ±a (a uniform draw; value = a/√3·k, TERMS order); ``combine`` is the requirement's
+    (``rss``: the total is judged on the population RMS; ``sum``: on the worst-sign total).
+    The estimator is the one the sensitivities describe
+    (:func:`~gyroreq.model.operating_point.estimator`): for ``form: paper`` the paper's
+    arcsin-arccos, linearised by ``strict`` for the comparison (the paper's closed forms
+    approximate that same linearisation).
     """
     algorithm = estimator(op, options)
     lin_options = replace(options, form="strict", algorithm=algorithm)
@@ -128,15 +235,21 @@ def check(op: OperatingPoint, options: ModelOptions, values_si: np.ndarray) -> V
     k = int(np.argmax(total_linear)) if n_cases else 0
     total = _evaluate(op, algorithm, case_list[k], rate0[k], force0[k], total_shift[k],
                       float(total_linear[k]), float(truth[k]), "total")
+    people = population(op, algorithm, lin_options, case_list, lin, values, level=level,
+                        uniform=uniform)
     w_h = op.horizontal_earth_rate
-    if any(t.horizontal_rate_error >= w_h for t in [*checks.values(), total]):
-        status: Status = "impossible"
-    elif not all(t.agrees for t in [*checks.values(), total]) or total.first_order > TOTAL_LIMIT \
-            or (total.exact is not None and abs(total.exact) > TOTAL_LIMIT):
+    judged = [*checks.values(), total] if combine == "sum" else list(checks.values())
+    result = Validity("valid", w_h, checks, total, algorithm, people, combine)
+    status: Status
+    if any(t.horizontal_rate_error >= w_h for t in judged):
+        status = "impossible"
+    elif people.impossible_fraction > IMPOSSIBLE_FRACTION_LIMIT:
+        status = "gyrocompassing_impossible"
+    elif not all(t.agrees for t in checks.values()) or not result.total_agrees:
         status = "first_order_invalid"
     else:
         status = "valid"
-    return Validity(status, w_h, checks, total, algorithm)
+    return replace(result, status=status)
 
 
 def _evaluate(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.ndarray,
@@ -144,63 +257,100 @@ def _evaluate(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.nd
               term_id: str) -> TermCheck:
     """Run the estimator on the true outputs plus ``shift`` (δω̃, δf̃) at one case."""
     rate_e, force_e = rate + shift[:3], force + shift[3:]
-    error = horizontal_rate_error(op, algorithm, case, rate, force, rate_e, force_e)
+    error = float(horizontal_rate_error(op, algorithm, case, rate, force, rate_e, force_e))
     if error >= op.horizontal_earth_rate:
         return TermCheck(term_id, first_order, None, error)
-    estimate = _estimate(op, algorithm, case, rate_e, force_e, truth)
+    estimate = float(_estimate(op, algorithm, case, rate_e, force_e, truth))
     return TermCheck(term_id, first_order, float(alignment.wrap_angle(np.asarray(estimate - truth))), error)
 
 
 def horizontal_rate_error(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.ndarray,
-                          force: np.ndarray, rate_e: np.ndarray, force_e: np.ndarray) -> float:
-    """|δω_h|: how far the estimator's horizontal Earth-rate reading moves (rad/s).
+                          force: np.ndarray, rate_e: np.ndarray, force_e: np.ndarray) -> np.ndarray:
+    """|δω_h|: how far the estimator's horizontal Earth-rate reading moves (rad/s); ∞ where the
+    estimate is undefined. Vectorised over leading axes of ``rate_e``, ``force_e``.
 
-    Three-axis: the horizontal part of the level-frame rate, estimated minus true; for
-    arcsin-arccos an argument of its arcsin or arccos beyond ±W counts as reaching W.
-    One gyro indexed to three or more directions: the change of the solved
-    (W cos A, W sin A). Single-axis: W × the change of the arccos argument (ω_y + V sin e)/(W cos e); an
-    argument beyond ±1 counts as reaching W.
+    The reading is :func:`horizontal_reading`; |δω_h| its change, true to estimated. The
+    arcsin-arccos argument beyond ±1 (three-axis: the arcsin or arccos of the case's branch;
+    one gyro: the arccos argument (ω_y + V sin e)/(W cos e)) counts as reaching W.
     """
-    if strict.indexed_full(op):
-        true_cs = alignment.indexed_level_rate(rate[:2], force[:2], op.gravity, op.vertical_earth_rate)
-        est_cs = alignment.indexed_level_rate(rate_e[:2], force_e[:2], op.gravity,
-                                              op.vertical_earth_rate)
-        return float(np.hypot(est_cs[0] - true_cs[0], est_cs[1] - true_cs[1]))
-    if op.configuration == "single-axis":
-        def argument(r: np.ndarray, f: np.ndarray) -> float:
-            sin_e = float(np.clip(-f[1] / op.gravity, -1.0, 1.0))
-            cos_e = math.sqrt(1.0 - sin_e**2)
-            if cos_e == 0.0:  # the accelerometer reads the axis as vertical: no azimuth at all
-                return math.inf
-            return (float(r[1]) + op.vertical_earth_rate * sin_e) / (op.horizontal_earth_rate * cos_e)
+    true = horizontal_reading(op, algorithm, rate, force)
+    est = horizontal_reading(op, algorithm, rate_e, force_e)
+    delta = est - true
+    with np.errstate(invalid="ignore"):
+        size = np.sqrt(np.sum(delta**2, -1))
+    size = np.where(np.isfinite(size), size, math.inf)
+    w_h = op.horizontal_earth_rate
+    axis = _domain_axis(op, algorithm, case, true)
+    if axis is not None:
+        size = np.where(np.abs(est[..., axis]) > w_h, math.inf, size)
+    return size
 
-        arg = argument(rate_e, force_e)
-        if abs(arg) > 1.0:
-            return math.inf
-        return op.horizontal_earth_rate * abs(arg - argument(rate, force))
-    true_level = alignment.level_rate(rate, force, op.gravity, algorithm)
-    est_level = alignment.level_rate(rate_e, force_e, op.gravity, algorithm)
-    if algorithm == "arcsin-arccos":
-        # the paper's estimator fails earlier: its arcsin/arccos argument leaves [−1, 1]
-        branch = case.branch or ("asin" if bool(alignment.natural_branch(est_level)) else "acos")
-        argument = -est_level[1] if branch == "asin" else est_level[0]
-        if abs(float(argument)) > op.horizontal_earth_rate:
-            return math.inf
-    return float(np.hypot(*(est_level[:2] - true_level[:2])))
+
+def undetermined(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.ndarray,
+                 force: np.ndarray, rate_e: np.ndarray, force_e: np.ndarray) -> np.ndarray:
+    """Whether the azimuth is undetermined (vectorised): |δω_h| ≥ W or the estimator's
+    argument outside its domain (:func:`horizontal_rate_error`). atan2 (and one gyro turned to
+    three or more directions) always returns an angle, but once |δω_h| ≥ W the estimated
+    horizontal rate may point in any direction: that angle bounds nothing. docs/model.md,
+    "Validity"."""
+    error = horizontal_rate_error(op, algorithm, case, rate, force, rate_e, force_e)
+    return np.asarray(error >= op.horizontal_earth_rate)
+
+
+def horizontal_reading(op: OperatingPoint, algorithm: str, rate: np.ndarray,
+                       force: np.ndarray) -> np.ndarray:
+    """The estimator's reading of the horizontal Earth rate (rad/s, vectorised; last axis d).
+
+    Three-axis: the level-frame (ω_x, ω_y) of :func:`~gyroreq.model.alignment.level_rate`
+    (d = 2). One gyro turned to three or more directions: the solved (W cos A, W sin A)
+    (d = 2). One gyro: W × the arccos argument (ω_y + V sin e)/(W cos e), sin e = −f_y/g
+    (d = 1; ±∞ for an axis read as vertical).
+    """
+    rate = np.asarray(rate, dtype=float)
+    force = np.asarray(force, dtype=float)
+    if strict.indexed_full(op):
+        return np.stack(alignment.indexed_level_rate(rate[..., :2], force[..., :2], op.gravity,
+                                                     op.vertical_earth_rate), -1)
+    if op.configuration == "single-axis":
+        sin_e = np.clip(-force[..., 1] / op.gravity, -1.0, 1.0)
+        cos_e = np.sqrt(1.0 - sin_e**2)
+        numerator = rate[..., 1] + op.vertical_earth_rate * sin_e
+        with np.errstate(divide="ignore", invalid="ignore"):
+            arg = np.where(cos_e > 0, numerator / (op.horizontal_earth_rate * cos_e), math.inf)
+        return (op.horizontal_earth_rate * arg)[..., None]
+    return alignment.level_rate(rate, force, op.gravity, algorithm)[..., :2]
+
+
+def _domain_axis(op: OperatingPoint, algorithm: str, case: strict.Case | None,
+                 true_reading: np.ndarray) -> int | None:
+    """The component of the reading whose magnitude beyond W leaves the estimator's domain:
+    one gyro its only one; arcsin-arccos the arcsin's −ω_y or the arccos's ω_x (the case's
+    branch, else the natural one); None for atan2."""
+    if strict.indexed_full(op):
+        return None
+    if op.configuration == "single-axis":
+        return 0
+    if algorithm != "arcsin-arccos":
+        return None
+    branch = case.branch if case is not None else None
+    if branch is None:
+        branch = "asin" if bool(np.all(alignment.natural_branch(true_reading))) else "acos"
+    return 1 if branch == "asin" else 0
 
 
 def _estimate(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.ndarray,
-              force: np.ndarray, truth: float) -> float:
+              force: np.ndarray, truth: float) -> np.ndarray:
+    """The estimator at ``case`` on mean outputs (vectorised over leading axes)."""
     if strict.indexed_full(op):
-        return float(alignment.azimuth_single_axis_indexed(rate[:2], force[:2], op.gravity,
-                                                           op.vertical_earth_rate))
+        return alignment.azimuth_single_axis_indexed(rate[..., :2], force[..., :2], op.gravity,
+                                                     op.vertical_earth_rate)
     if op.configuration == "single-axis":
-        return float(alignment.azimuth_single_axis(rate[1], force[1], op.gravity,
-                                                   op.horizontal_earth_rate, op.vertical_earth_rate,
-                                                   east_half=truth >= 0))
+        return alignment.azimuth_single_axis(rate[..., 1], force[..., 1], op.gravity,
+                                             op.horizontal_earth_rate, op.vertical_earth_rate,
+                                             east_half=truth >= 0)
     branch = case.branch if algorithm == "arcsin-arccos" else None
-    return float(alignment.azimuth_three_axis(rate, force, op.gravity, op.horizontal_earth_rate,
-                                              branch, algorithm))
+    return alignment.azimuth_three_axis(rate, force, op.gravity, op.horizontal_earth_rate,
+                                        branch, algorithm)
 
 
 def _true_azimuth(op: OperatingPoint, case_list: Sequence[strict.Case]) -> np.ndarray:
@@ -209,3 +359,290 @@ def _true_azimuth(op: OperatingPoint, case_list: Sequence[strict.Case]) -> np.nd
         return heading
     return alignment.sensing_axis_azimuth(heading, np.array([c.pitch for c in case_list]),
                                           np.array([c.roll for c in case_list]))
+
+
+# --- the population of units ----------------------------------------------------------
+
+def population(op: OperatingPoint, algorithm: str, options: ModelOptions,
+               case_list: Sequence[strict.Case], lin: strict.Linearization, values: np.ndarray, *,
+               level: float = 1.0, uniform: Sequence[bool] | np.ndarray | None = None) -> Population:
+    """The population of units at the cases of ``lin``: its impossible fraction and its RMS.
+
+    Each per-axis component (and each independent time factor of a multi-position procedure,
+    :func:`~gyroreq.model.strict.perturbation_factors`) of every given term is an independent
+    unit variable u of :func:`distributions` times its perturbation of the mean outputs.
+    The impossible fraction is :func:`impossible_fraction` of the horizontal-rate error, taken
+    as linear in the errors (exact in the gyro errors for a given levelling; the levelling's
+    error enters to first order, a relative error of the order of the tilt error); the RMS is
+    the exact estimator on :data:`POPULATION_UNITS` units (:func:`population_rms`).
+    docs/model.md, "Validity".
+    """
+    vectors, kinds = components(op, options, lin, values, level=level, uniform=uniform)
+    if vectors.shape[1] == 0 or not case_list:
+        return NO_POPULATION
+    variance = np.array([VARIANCE[k] for k in kinds])
+    reading0 = horizontal_reading(op, algorithm, lin.rate, lin.force)                 # (c, d)
+    spread = np.einsum("cdm,cnm->cnd", reading_jacobian(op, algorithm, lin.rate, lin.force),
+                       vectors)                                                         # (c, n, d)
+    axes = [_domain_axis(op, algorithm, case, reading0[i]) for i, case in enumerate(case_list)]
+    covariance = np.einsum("cnd,n,cne->cde", spread, variance, spread)
+    matched = _normal_fraction(op, covariance, reading0, axes, SEARCH_NODES)
+    k = int(np.argmax(matched))
+    fraction = impossible_fraction(op, spread[k], kinds, reading0[k], axes[k])
+    first = np.einsum("cnm,cm->cn", vectors, lin.gradient)
+    j = int(np.argmax(np.einsum("cn,n->c", first**2, variance)))
+    truth = float(_true_azimuth(op, [case_list[j]])[0])
+    rms, ratio, error = population_rms(op, algorithm, case_list[j], lin.rate[j], lin.force[j],
+                                       vectors[j], kinds, lin.gradient[j], truth)
+    return Population(fraction, case_list[k], rms, None if ratio is None else ratio * rms, ratio,
+                      error, case_list[j], POPULATION_UNITS)
+
+
+def distributions(values: np.ndarray, level: float, uniform: Sequence[bool] | np.ndarray | None,
+                  ) -> list[tuple[int, float, Distribution]]:
+    """(TERMS index, scale, distribution) of each given term's unit variable.
+
+    A value at the requirement's level k is 1σ = value/k: normal of that σ; a bound ±a (given
+    as a/√3·k): uniform, scale a; a pulse value μ (held ×k like the others): the count's error,
+    the difference of two uniform phases, triangular over ±μ (its SD μ/√6 is the σ reading's
+    k_q, docs/model.md "Quantisation").
+    """
+    marks = np.zeros(len(TERM_IDS), dtype=bool) if uniform is None else np.asarray(uniform, dtype=bool)
+    out: list[tuple[int, float, Distribution]] = []
+    for i, tid in enumerate(TERM_IDS):
+        x = float(values[i])
+        if x == 0.0:
+            continue
+        one = x / level
+        if TERM_BY_ID[tid].nature == "quantization":
+            out.append((i, one, "triangular"))
+        elif marks[i]:
+            out.append((i, math.sqrt(3.0) * one, "uniform"))
+        else:
+            out.append((i, one, "normal"))
+    return out
+
+
+def components(op: OperatingPoint, options: ModelOptions, lin: strict.Linearization,
+               values: np.ndarray, *, level: float = 1.0,
+               uniform: Sequence[bool] | np.ndarray | None = None,
+               ) -> tuple[np.ndarray, list[Distribution]]:
+    """The population's unit variables: their changes of the mean outputs at every case,
+    (cases, n, 6), each times its scale (:func:`distributions`), and their distributions.
+    Components that change nothing at any case (a cancelled one) are left out."""
+    blocks: list[np.ndarray] = []
+    kinds: list[Distribution] = []
+    for i, scale, kind in distributions(values, level, uniform):
+        factors = strict.perturbation_factors(lin, op, options, TERM_IDS[i])        # (c, k, r, 6)
+        block = scale * factors.reshape(factors.shape[0], -1, 6)
+        keep = np.any(block != 0.0, axis=(0, 2))
+        blocks.append(block[:, keep])
+        kinds.extend([kind] * int(keep.sum()))
+    if not blocks:
+        return np.zeros((lin.cases, 0, 6)), []
+    return np.concatenate(blocks, axis=1), kinds
+
+
+def reading_jacobian(op: OperatingPoint, algorithm: str, rate: np.ndarray,
+                     force: np.ndarray) -> np.ndarray:
+    """∂(horizontal reading)/∂(ω̃, f̃) at the true outputs: (cases, d, 6) by central differences
+    (exact for the rates, in which the reading is linear; O(h²) ≈ 10⁻⁸ for the forces)."""
+    steps = np.array([op.horizontal_earth_rate] * 3 + [1e-4 * op.gravity] * 3)
+    columns = []
+    for m in range(6):
+        bump = np.zeros(6)
+        bump[m] = steps[m]
+        up = horizontal_reading(op, algorithm, rate + bump[:3], force + bump[3:])
+        down = horizontal_reading(op, algorithm, rate - bump[:3], force - bump[3:])
+        columns.append((up - down) / (2.0 * steps[m]))
+    return np.stack(columns, -1)
+
+
+def impossible_fraction(op: OperatingPoint, spread: np.ndarray, kinds: Sequence[Distribution],
+                        reading0: np.ndarray, axis: int | None) -> float:
+    """P(azimuth undetermined) for δ = Σ_j a_j·u_j at one case (``spread``: the a_j, (n, d)).
+
+    The normal u_j make a normal core N(0, C); the uniform and triangular ones (each above
+    :data:`NEGLIGIBLE_SHARE` of the variance; below it they join the core with their variance)
+    shift it by μ = Σ a_j·u_j, averaged over :data:`SHIFT_NODES` points of a low-discrepancy
+    sequence mapped through their inverse distribution functions. For each shift the
+    probability is a closed form on each ray of the whitened core (:func:`_ray_tail`),
+    integrated over the polar angle by the trapezoidal rule (:data:`ANGLE_NODES`); one gyro
+    (d = 1) is the normal tail of an interval. docs/model.md, "Validity".
+    """
+    variance = np.array([VARIANCE[k] for k in kinds])
+    weight = variance * np.sum(spread**2, -1)
+    total = float(weight.sum())
+    if total == 0.0:
+        return 0.0
+    shifted = np.array([k != "normal" for k in kinds]) & (weight > NEGLIGIBLE_SHARE * total)
+    core = np.einsum("nd,n,ne->de", spread[~shifted], variance[~shifted], spread[~shifted])
+    if not shifted.any():
+        return float(_normal_fraction(op, core[None], reading0[None], [axis], ANGLE_NODES)[0])
+    points = _low_discrepancy(SHIFT_NODES, int(shifted.sum()))
+    units = np.stack([_inverse(kinds_j, points[:, n])
+                      for n, kinds_j in enumerate(k for k, s in zip(kinds, shifted, strict=True) if s)],
+                     -1)                                                                    # (s, m)
+    shifts = units @ spread[shifted]                                                       # (s, d)
+    return float(np.mean(_shifted_fraction(op, core, reading0, axis, shifts)))
+
+
+def _normal_fraction(op: OperatingPoint, covariance: np.ndarray, reading0: np.ndarray,
+                     axes: Sequence[int | None], nodes: int) -> np.ndarray:
+    """P(undetermined) for a zero-mean normal δ of ``covariance`` (c, d, d) at each case
+    (``nodes``: of the polar angle)."""
+    if covariance.shape[-1] == 2:
+        return _polar_fraction(op, covariance, reading0, axes, None, nodes)
+    zero = np.zeros((1, 1))
+    return np.array([_shifted_fraction(op, covariance[i], reading0[i], axes[i], zero)[0]
+                     for i in range(len(axes))])
+
+
+def _shifted_fraction(op: OperatingPoint, core: np.ndarray, reading0: np.ndarray,
+                      axis: int | None, shifts: np.ndarray) -> np.ndarray:
+    """P(undetermined) for δ = μ + N(0, core) at one case, for each shift μ of ``shifts`` (s, d)."""
+    w_h = op.horizontal_earth_rate
+    if core.shape[-1] == 1:
+        sd = math.sqrt(max(float(core[0, 0]), (CORE_FLOOR * w_h) ** 2))
+        e0 = float(reading0[0])
+        low, high = -w_h, w_h
+        if axis is not None:  # the arccos argument (e0 + δ)/W must stay within ±1
+            low, high = max(low, -w_h - e0), min(high, w_h - e0)
+        mu = shifts[:, 0]
+        return _upper_tail((mu - low) / sd) + _upper_tail((high - mu) / sd)
+    return _polar_fraction(op, core[None], reading0[None], [axis], shifts, ANGLE_NODES)[0]
+
+
+def _polar_fraction(op: OperatingPoint, covariance: np.ndarray, reading0: np.ndarray,
+                    axes: Sequence[int | None], shifts: np.ndarray | None,
+                    nodes: int) -> np.ndarray:
+    """P(undetermined) of δ = μ + N(0, C) in two dimensions, in polar coordinates of the
+    whitened core: the undetermined set is {ρ ≥ ρ_b(φ)} on each ray from δ = 0
+    (:func:`_boundary`), so P = (1/2π)∮ tail(ρ_b(φ)) dφ with a closed-form ray tail.
+    ``covariance`` (c, 2, 2); ``shifts`` (s, 2) at one case (c = 1), or None (μ = 0, every case).
+    Returns (c,) for μ = 0, else (s,)."""
+    w_h = op.horizontal_earth_rate
+    lam, vec = np.linalg.eigh(covariance)
+    lam = np.maximum(lam, (CORE_FLOOR * w_h) ** 2)
+    root = vec * np.sqrt(lam)[..., None, :]                                    # C = L·Lᵀ
+    phi = 2.0 * math.pi * np.arange(nodes) / nodes
+    v = np.stack([np.cos(phi), np.sin(phi)], -1)                                # (n, 2)
+    directions = np.matmul(v[None], np.swapaxes(root, -1, -2))                  # (c, n, 2)
+    length = np.sqrt(np.sum(directions**2, -1))
+    rho = _boundary(w_h, reading0, axes, directions / length[..., None]) / length   # (c, n)
+    if shifts is None:
+        return np.mean(np.exp(-0.5 * rho**2), axis=1)
+    m = np.linalg.solve(root[0], shifts.T).T                                    # (s, 2)
+    b = m @ v.T                                                                 # (s, n)
+    return np.mean(_ray_tail(rho[0][None, :], b, np.sum(m**2, -1)[:, None]), axis=1)
+
+
+def _ray_tail(rho: np.ndarray, b: np.ndarray, m2: np.ndarray) -> np.ndarray:
+    """2π ∫_ρ^∞ r·φ₂(r·v − m) dr for a unit-normal 2-D density centred at m, b = v·m:
+
+        e^{−(|m|² − 2ρb + ρ²)/2} + b·√(2π)·e^{−(|m|² − b²)/2}·Q(ρ − b),
+
+    Q the standard normal upper tail (μ = 0: e^{−ρ²/2}, the Rayleigh tail)."""
+    rho = np.minimum(rho, 1e6)  # an unbounded ray: both terms vanish
+    first = np.exp(-0.5 * (m2 - 2.0 * rho * b + rho**2))
+    second = b * math.sqrt(2.0 * math.pi) * np.exp(-0.5 * (m2 - b**2)) * _upper_tail(rho - b)
+    return first + second
+
+
+def _boundary(w_h: float, reading0: np.ndarray, axes: Sequence[int | None],
+              u: np.ndarray) -> np.ndarray:
+    """Distance from δ = 0 along unit directions ``u`` (c, n, 2) to the undetermined set at
+    each case (true readings ``reading0`` (c, 2)): W, or less where the estimated component
+    ``axes[c]`` leaves ±W first. Each part (outside the circle, beyond one of the two lines
+    |e0 + δ|_axis = W) is entered at most once along a ray from δ = 0 and never left, so the set
+    is {ρ ≥ boundary} on every ray."""
+    radius = np.full(u.shape[:2], w_h)
+    axis = np.array([-1 if a is None else a for a in axes])
+    if np.all(axis < 0):
+        return radius
+    pick = np.maximum(axis, 0)
+    uc = np.take_along_axis(u, pick[:, None, None], axis=2)[..., 0]                  # (c, n)
+    e0 = np.take_along_axis(reading0, pick[:, None], axis=1)                          # (c, 1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        leave = np.where(uc != 0.0, (w_h - np.sign(uc) * e0) / np.abs(uc), math.inf)
+    return np.where(axis[:, None] >= 0, np.minimum(radius, np.maximum(leave, 0.0)), radius)
+
+
+def population_rms(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.ndarray,
+                   force: np.ndarray, vectors: np.ndarray, kinds: Sequence[Distribution],
+                   gradient: np.ndarray, truth: float) -> tuple[float, float | None, float]:
+    """(first-order RMS, exact/first-order RMS ratio, its standard error) at one case (rad).
+
+    First order: √Σ_j Var(u_j)·(G·v_j)², exact. Exact: :data:`POPULATION_UNITS` units drawn
+    with :data:`POPULATION_SEED` (``vectors`` (n, 6) their changes of the mean outputs), the
+    estimator's error wrapped to (−π, π] (units with an undetermined azimuth included, with
+    the angle the estimator returns); the ratio √(Σe²/Σl²) of the exact e and linear l errors
+    of the same units, its standard error (ρ/2)·SD(e²/ē² − l²/l̄²)/√N (delta method).
+    """
+    variance = np.array([VARIANCE[k] for k in kinds])
+    linear = vectors @ gradient
+    rms = float(np.sqrt(np.sum(variance * linear**2)))
+    if rms == 0.0:
+        return 0.0, None, 0.0
+    rng = np.random.default_rng(POPULATION_SEED)
+    draws = np.stack([_draw(rng, k, POPULATION_UNITS) for k in kinds], -1)      # (N, n)
+    delta = draws @ vectors                                                      # (N, 6)
+    estimate = _estimate(op, algorithm, case, rate + delta[:, :3], force + delta[:, 3:], truth)
+    exact = alignment.wrap_angle(np.asarray(estimate) - truth)
+    first = delta @ gradient
+    e2, l2 = float(np.mean(exact**2)), float(np.mean(first**2))
+    if l2 == 0.0:
+        return rms, None, 0.0
+    ratio = math.sqrt(e2 / l2)
+    spread = float(np.std(exact**2 / e2 - first**2 / l2)) if e2 > 0 else 0.0
+    return rms, ratio, 0.5 * ratio * spread / math.sqrt(POPULATION_UNITS)
+
+
+def _draw(rng: np.random.Generator, kind: Distribution, n: int) -> np.ndarray:
+    if kind == "normal":
+        return rng.standard_normal(n)
+    if kind == "uniform":
+        return rng.uniform(-1.0, 1.0, n)
+    return rng.uniform(0.0, 1.0, n) - rng.uniform(0.0, 1.0, n)
+
+
+def _inverse(kind: Distribution, t: np.ndarray) -> np.ndarray:
+    """The unit variable of ``kind`` at probabilities ``t`` ∈ (0, 1) (uniform or triangular)."""
+    if kind == "uniform":
+        return 2.0 * t - 1.0
+    if kind == "triangular":
+        return np.where(t < 0.5, np.sqrt(2.0 * t) - 1.0, 1.0 - np.sqrt(2.0 * (1.0 - t)))
+    raise ValueError(f"no inverse for a {kind} variable here")
+
+
+def _low_discrepancy(n: int, dims: int) -> np.ndarray:
+    """n points of the R_d sequence in [0, 1)^dims: frac(½ + i·α), α_j = g^−j, g the root of
+    x^(d+1) = x + 1 (Roberts' generalised golden ratio), i = 1..n."""
+    g = 2.0
+    for _ in range(64):
+        g = (1.0 + g) ** (1.0 / (dims + 1))
+    alpha = g ** -np.arange(1, dims + 1)
+    return np.mod(0.5 + np.arange(1, n + 1)[:, None] * alpha[None, :], 1.0)
+
+
+def _upper_tail(x: np.ndarray) -> np.ndarray:
+    """Q(x) = P(Z > x) = ½·erfc(x/√2) for a standard normal Z, vectorised (:func:`erfc`)."""
+    return 0.5 * erfc(np.asarray(x, dtype=float) / math.sqrt(2.0))
+
+
+def erfc(x: np.ndarray) -> np.ndarray:
+    """The complementary error function, vectorised, to a relative 1.2·10⁻⁷ everywhere.
+
+    The Chebyshev fit of W. H. Press et al., *Numerical Recipes* (2nd ed., 1992), §6.2
+    (``erfcc``): erfc(z) ≈ t·exp(−z² + P(t)), t = 1/(1 + z/2), for z ≥ 0; erfc(−z) = 2 − erfc(z).
+    numpy has no erfc and the package does not depend on scipy.
+    """
+    x = np.asarray(x, dtype=float)
+    z = np.abs(x)
+    t = 1.0 / (1.0 + 0.5 * z)
+    poly = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418 + t * (
+        -0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587 + t * (
+            -0.82215223 + t * 0.17087277))))))))
+    with np.errstate(over="ignore", under="ignore"):
+        value = t * np.exp(-z * z + poly)
+    return np.where(x >= 0, value, 2.0 - value)

@@ -112,8 +112,9 @@ def _candidate(c: CandidateResult, rank: int, result: CompareResult) -> dict[str
         "unstated_plausible": c.plausible,
         "headline": f"partial: {len(c.missing_terms)} of {len(c.terms)} terms not stated"
         if c.missing_terms else "complete: every term stated",
-        "validity": None if c.validity is None else {"status": c.validity.status,
-                                                      "reason": c.validity_reason},
+        "validity": None if c.validity is None else {
+            "status": c.validity.status, "reason": c.validity_reason,
+            "impossible_fraction": c.validity.impossible_fraction},
         "margin_arcmin": None if c.impossible or azimuth_arcmin(c.total) is None else c.margin / ARCMIN,
         "dominant_term": c.dominant_term,
         "readiness_time_s": c.readiness_time,

@@ -95,11 +95,13 @@ def azimuth_arcmin(value_rad: float | None) -> float | None:
 
 
 def validity_document(result: BudgetResult) -> dict[str, Any] | None:
-    """``validity`` {status, reason, algorithm, horizontal_earth_rate_deg_h, sum_*_arcmin, rule}."""
+    """``validity`` {status, reason, algorithm, horizontal_earth_rate_deg_h, sum_*_arcmin,
+    impossible_fraction, impossible_fraction_limit, total_judged, population, rule}."""
     checked = result.validity
     if checked is None:
         return None
     total = checked.total
+    people = checked.population
     return {
         "status": checked.status,
         "reason": result.validity_reason,
@@ -109,8 +111,20 @@ def validity_document(result: BudgetResult) -> dict[str, Any] | None:
         # ratio of all errors applied together at the case where their sum is largest
         "sum_first_order_arcmin": azimuth_arcmin(result.sum),
         "sum_exact_arcmin": None if total.ratio is None else azimuth_arcmin(result.sum * total.ratio),
-        "rule": "exact vs first order within 10 % per term and for the worst-sign total, total "
-                "within 5°, horizontal-rate error below the horizontal Earth rate",
+        "impossible_fraction": people.impossible_fraction,
+        "impossible_fraction_limit": checked.impossible_fraction_limit,
+        "total_judged": "population_rms" if checked.combine == "rss" else "worst_sign_sum",
+        "population": {
+            "units": people.units,
+            "rms_first_order_arcmin": azimuth_arcmin(people.rms_first_order),
+            "rms_exact_arcmin": azimuth_arcmin(people.rms_exact),
+            "ratio": people.ratio,
+            "ratio_standard_error": people.ratio_standard_error,
+        },
+        "rule": "exact vs first order within 10 % per term and for the judged total (combine rss: "
+                "the population RMS; combine sum: the worst-sign total, within 5°), every term's "
+                "horizontal-rate error below the horizontal Earth rate, and at most 1 % of the "
+                "units with an undetermined azimuth",
     }
 
 

@@ -262,8 +262,14 @@ def _definitions() -> dict[str, Schema]:
             "ci95": _array(_number(), minItems=2, maxItems=2,
                            description="[low, high] of its 95 % interval"),
         }, description="a simulated figure over the analytic one, with its interval"),
-        "validity_status": _enum(["valid", "first_order_invalid", "impossible"],
-                                 "whether first order holds (or gyrocompassing is impossible)"),
+        "validity_status": _enum(["valid", "first_order_invalid", "gyrocompassing_impossible",
+                                  "impossible"],
+                                 "whether first order holds (or gyrocompassing is impossible: "
+                                 "'impossible' at the stated values, 'gyrocompassing_impossible' "
+                                 "for more than 1 % of the units)"),
+        "impossible_fraction": {**_number("the fraction of units (0 to 1) whose horizontal-rate "
+                                          "error leaves the azimuth undetermined"),
+                                "minimum": 0, "maximum": 1},
         "verdict": _enum(VERDICTS, "the requirement's verdict (not_assessed: no sensor values)"),
         "verdict_or_none": _enum(VERDICTS, "the requirement's verdict (null: no requirement)",
                                  null=True),
@@ -382,6 +388,21 @@ def _report_schema() -> Schema:
             "horizontal_earth_rate_deg_h": _number("Ω cos φ (deg/h)"),
             "sum_first_order_arcmin": _arcmin("the worst-sign total, first order", null=True),
             "sum_exact_arcmin": _arcmin("the worst-sign total, exact estimator", null=True),
+            "impossible_fraction": _ref("impossible_fraction"),
+            "impossible_fraction_limit": _number("the fraction above which the status is "
+                                                 "gyrocompassing_impossible"),
+            "total_judged": _enum(["population_rms", "worst_sign_sum"],
+                                  "which total the status judged: the population RMS of the "
+                                  "exact estimator (combine rss) or the worst-sign total "
+                                  "(combine sum)"),
+            "population": _object({
+                "units": _integer("units drawn for the exact RMS (0: no error term)"),
+                "rms_first_order_arcmin": _arcmin("first-order RMS of all terms at the case "
+                                                  "where it is largest (1σ)", null=True),
+                "rms_exact_arcmin": _arcmin("the exact estimator's RMS there (1σ)", null=True),
+                "ratio": _number("exact / first-order RMS", null=True),
+                "ratio_standard_error": _number("the ratio's sampling standard error"),
+            }, description="the population of units"),
             "rule": _string("the validity rule in words"),
         }), "the first-order validity check"),
         "requirement": _or_null(_report_requirement(), "the requirement and its verdict (null: "
@@ -551,6 +572,7 @@ def _candidate() -> Schema:
         "validity": _or_null(_object({
             "status": _ref("validity_status"),
             "reason": _string(null=True),
+            "impossible_fraction": _ref("impossible_fraction"),
         }), "the first-order validity check"),
         "margin_arcmin": _arcmin("requirement − total", null=True),
         "dominant_term": _or_null(_ref("term_id"), "the largest stated term (null: none)"),
