@@ -57,7 +57,13 @@ def test_bias_reaching_the_horizontal_earth_rate_is_impossible():
     w = op.horizontal_earth_rate
     below = validity.check(op, ModelOptions(), only("gyro.bias_repeatability", 0.99 * w))
     at = validity.check(op, ModelOptions(), only("gyro.bias_repeatability", 1.0 * w))
-    assert below.status == "first_order_invalid"  # 0.99·W: atan(0.99) = 44.7° vs 56.7° first order
+    term = below.terms["gyro.bias_repeatability"]
+    assert not term.agrees  # 0.99·W: atan(0.99) = 44.7° vs 56.7° first order
+    assert term.exact == pytest.approx(math.atan(0.99), rel=1e-6)
+    # the term's own realisation is defined, but a unit population of 1σ = 0.99·W per axis reads a
+    # level (b_x, b_y) of Rayleigh length: P(|δω_h| ≥ W) = exp(−1/(2·0.99²)) = 60 % of the units
+    assert below.status == "gyrocompassing_impossible"
+    assert below.impossible_fraction == pytest.approx(math.exp(-0.5 / 0.99**2), rel=1e-6)
     assert at.status == "impossible" and at.terms["gyro.bias_repeatability"].exact is None
     assert at.impossible_terms == ["gyro.bias_repeatability"]
 
@@ -72,10 +78,12 @@ def test_small_errors_are_valid_and_first_order_holds_to_a_part_in_ten_thousand(
             assert term.ratio == pytest.approx(1.0, abs=2e-4), term.id
 
 
-def test_total_beyond_five_degrees_is_first_order_invalid_even_when_the_ratio_is_fine():
-    # 1 °/h at 45° gives ≈ 8° worst-sign (exact within 1 %): outside the small-angle domain
+def test_worst_sign_total_beyond_five_degrees_is_first_order_invalid_when_judged_by_sum():
+    # 1 °/h at 45° gives ≈ 8° worst-sign (exact within 1 %): outside the small-angle domain of a
+    # worst-sign sum, the reading of a requirement that says combine: sum
     op = LEVEL_NORTH.with_(heading=None, max_tilt=math.radians(5))
-    checked = validity.check(op, ModelOptions(), only("gyro.bias_repeatability", 1.0 * DEG_PER_H))
+    checked = validity.check(op, ModelOptions(), only("gyro.bias_repeatability", 1.0 * DEG_PER_H),
+                             combine="sum")
     assert checked.status == "first_order_invalid"
     assert checked.total.first_order > math.radians(5)
     assert abs(checked.total.ratio - 1) < 0.1
@@ -133,7 +141,7 @@ def test_no_report_prints_more_than_180_degrees(tmp_path, capsys):
     values = [t["azimuth_error_arcmin"] for t in doc["terms"]] + [t["exact_arcmin"] for t in doc["terms"]] \
         + list(doc["total"].values())
     assert all(v is None or abs(v) <= 180 * 60 for v in values)
-    assert doc["validity"]["status"] in ("first_order_invalid", "impossible")
+    assert doc["validity"]["status"] in ("first_order_invalid", "gyrocompassing_impossible", "impossible")
 
 
 def test_single_axis_domain_and_warning():

@@ -211,7 +211,7 @@ def budget_figures(doc: dict[str, Any], tr: Translator) -> dict[str, bytes]:
     """The budget report's figures whose data the document holds (as the HTML report's
     :func:`gyroreq.report.render.budget_plots`), by name: PDF bytes."""
     validity = doc.get("validity") or {}
-    if validity.get("status") == "impossible":
+    if validity.get("status") in ("impossible", "gyrocompassing_impossible"):
         return {}  # no azimuth error means anything: nothing to draw
     labels = labels_for(doc, tr)
     out = {"contributions": contribution_bars(doc, labels, tr), "waterfall": waterfall(doc, labels, tr)}

@@ -548,7 +548,7 @@ def budget_plots(document: dict[str, Any], tr: Translator) -> dict[str, str]:
 
     labels = {t["id"]: f"{t['group']}: {tr.term_name(t['id'])}" for t in document["terms"]}
     validity = document.get("validity") or {}
-    if validity.get("status") == "impossible":
+    if validity.get("status") in ("impossible", "gyrocompassing_impossible"):
         return {}  # no azimuth error means anything: nothing to draw
     out = {"contributions": plots.contribution_bars(document, labels, tr),
            "waterfall": plots.waterfall_plot(document, labels, tr)}
