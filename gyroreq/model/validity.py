@@ -118,8 +118,8 @@ class Population:
     ``rms_first_order`` (rad): the first-order RMS azimuth error of all terms together at
     ``case``, the case where it is largest (the σ reading's RSS at one case, 1σ);
     ``rms_exact`` (rad) the exact estimator's RMS there, ``ratio`` exact/first order from
-    :data:`POPULATION_UNITS` units with its binomial-free sampling standard error
-    ``ratio_standard_error`` (delta method on the same units, :func:`population_rms`).
+    :data:`POPULATION_UNITS` units with its sampling standard error ``ratio_standard_error``
+    (:func:`population_rms`).
     """
 
     impossible_fraction: float
@@ -510,7 +510,7 @@ def _shifted_fraction(op: OperatingPoint, core: np.ndarray, reading0: np.ndarray
             low, high = max(low, -w_h - e0), min(high, w_h - e0)
         mu = shifts[:, 0]
         return _upper_tail((mu - low) / sd) + _upper_tail((high - mu) / sd)
-    return _polar_fraction(op, core[None], reading0[None], [axis], shifts, ANGLE_NODES)[0]
+    return _polar_fraction(op, core[None], reading0[None], [axis], shifts, ANGLE_NODES)
 
 
 def _polar_fraction(op: OperatingPoint, covariance: np.ndarray, reading0: np.ndarray,
@@ -573,11 +573,15 @@ def population_rms(op: OperatingPoint, algorithm: str, case: strict.Case, rate: 
                    gradient: np.ndarray, truth: float) -> tuple[float, float | None, float]:
     """(first-order RMS, exact/first-order RMS ratio, its standard error) at one case (rad).
 
-    First order: √Σ_j Var(u_j)·(G·v_j)², exact. Exact: :data:`POPULATION_UNITS` units drawn
-    with :data:`POPULATION_SEED` (``vectors`` (n, 6) their changes of the mean outputs), the
-    estimator's error wrapped to (−π, π] (units with an undetermined azimuth included, with
-    the angle the estimator returns); the ratio √(Σe²/Σl²) of the exact e and linear l errors
-    of the same units, its standard error (ρ/2)·SD(e²/ē² − l²/l̄²)/√N (delta method).
+    First order: σ_l = √Σ_j Var(u_j)·(G·v_j)², exact. Exact: :data:`POPULATION_UNITS` units
+    drawn with :data:`POPULATION_SEED` (``vectors`` (n, 6) their changes of the mean outputs),
+    the estimator's error e wrapped to (−π, π] (units with an undetermined azimuth included,
+    with the angle the estimator returns). The mean square of e is estimated with the
+    first-order errors l of the same units as control variate,
+    ē² = mean(e²) − β·(mean(l²) − σ_l²), β = cov(e², l²)/var(l²), whose standard error is
+    SD(e² − β·l²)/√N; the ratio √ē²/σ_l carries half its relative error. Where first order
+    holds e ≈ l and the error is tiny; for a population with many undetermined azimuths β
+    falls towards 0 and ē² is the plain mean.
     """
     variance = np.array([VARIANCE[k] for k in kinds])
     linear = vectors @ gradient
@@ -588,14 +592,16 @@ def population_rms(op: OperatingPoint, algorithm: str, case: strict.Case, rate: 
     draws = np.stack([_draw(rng, k, POPULATION_UNITS) for k in kinds], -1)      # (N, n)
     delta = draws @ vectors                                                      # (N, 6)
     estimate = _estimate(op, algorithm, case, rate + delta[:, :3], force + delta[:, 3:], truth)
-    exact = alignment.wrap_angle(np.asarray(estimate) - truth)
-    first = delta @ gradient
-    e2, l2 = float(np.mean(exact**2)), float(np.mean(first**2))
-    if l2 == 0.0:
+    e2 = alignment.wrap_angle(np.asarray(estimate) - truth) ** 2
+    l2 = (delta @ gradient) ** 2
+    spread = float(np.var(l2))
+    beta = float(np.mean((e2 - e2.mean()) * (l2 - l2.mean()))) / spread if spread > 0 else 0.0
+    mean_square = float(np.mean(e2)) - beta * (float(np.mean(l2)) - rms**2)
+    if mean_square <= 0.0:
         return rms, None, 0.0
-    ratio = math.sqrt(e2 / l2)
-    spread = float(np.std(exact**2 / e2 - first**2 / l2)) if e2 > 0 else 0.0
-    return rms, ratio, 0.5 * ratio * spread / math.sqrt(POPULATION_UNITS)
+    error = float(np.std(e2 - beta * l2)) / math.sqrt(POPULATION_UNITS)
+    ratio = math.sqrt(mean_square) / rms
+    return rms, ratio, 0.5 * ratio * error / mean_square
 
 
 def _draw(rng: np.random.Generator, kind: Distribution, n: int) -> np.ndarray:
