@@ -28,7 +28,7 @@ from conftest import ROOT
 from gyroreq.analyses.budget import compute_budget
 from gyroreq.cli import main
 from gyroreq.inputs.spec import load_spec
-from gyroreq.model import ModelOptions, OperatingPoint, alignment, validity
+from gyroreq.model import ModelOptions, OperatingPoint, alignment, strict, validity
 from gyroreq.model.operating_point import EARTH_RATE
 from gyroreq.report.i18n import Translator
 from gyroreq.terms import TERM_IDS
@@ -95,15 +95,18 @@ def binomial_close(p_code: float, hits: np.ndarray) -> float:
 def test_a_level_unit_has_the_rayleigh_tail(kind, latitude):
     """Level (no tilt): the horizontal-rate error is isotropic, (δω_x + V·δθ, δω_y + V·δγ) with
     δθ, δγ the accelerometer biases over g, so P(|δω_h| ≥ W) = exp(−W²/(2σ_h²)),
-    σ_h² = b² + N²/T + (V·a/g)² (first order in the tilt errors)."""
+    σ_h² = b² + N²/T + (V·a/g)² (first order in the tilt errors; the rotation of an isotropic
+    gyro error keeps its horizontal variance). The code levels exactly given the accelerometer
+    errors (20 mg: shifts integrated with a stated standard error; with 32 times the points it
+    is within 10⁻⁶ of the closed form): within 4 of those standard errors and 10⁻⁶ relative."""
     spec = load_spec(spec_dict(kind, latitude, max_tilt="0 deg"))
     op = spec.op
     bias, arw, accel = CLASSES[kind]
     w, v = op.horizontal_earth_rate, op.vertical_earth_rate
     sigma2 = (bias * DEG_PER_H) ** 2 + (arw * ARW) ** 2 / T + (v * accel * MG / op.gravity) ** 2
     expected = math.exp(-w**2 / (2 * sigma2))
-    got = compute_budget(spec).validity.impossible_fraction
-    assert got == pytest.approx(expected, rel=1e-6, abs=1e-300)
+    people = compute_budget(spec).validity.population
+    assert abs(people.impossible_fraction - expected) <= 4 * people.fraction_error + 1e-6 * expected
 
 
 @pytest.mark.parametrize("kind", list(CLASSES))
@@ -223,19 +226,51 @@ def _monte_carlo_fraction(spread, kinds, w, n, seed):
     (["triangular", "uniform", "normal", "normal"], [1.5, 0.6, 0.2, 0.05]),  # a pulse count and a bound
 ])
 def test_bounds_and_pulses_are_drawn_as_uniform_and_triangular(kinds, scales):
-    """The non-normal components shift the normal core (docs/model.md); against 400 000 units
-    (SE ≤ 8·10⁻⁴), and unlike the normal of the same variance, more than 8 SE off."""
+    """A level unit at the equator heading North (W = 1, V = 0): the x and y gyros' errors are
+    the horizontal-rate error itself. The non-normal components shift the normal core
+    (docs/model.md); against 400 000 units (SE ≤ 8·10⁻⁴), within 4 combined SE (the code's
+    from its rotated rules); a uniform square of ±1.2 W is unlike the normal of the same
+    variance, more than 8 SE off."""
     w = 1.0
-    spread = np.array([[scales[0], 0.0], [0.0, scales[1]], [scales[2], 0.0], [0.0, scales[3]]])
-    got = validity.impossible_fraction(OperatingPoint(latitude=0.0, alignment_time=T,
-                                                      earth_rate=w), spread, kinds, np.array([w, 0.0]), None)
+    op = OperatingPoint(latitude=0.0, alignment_time=T, earth_rate=w, max_tilt=0.0, heading=0.0)
+    rate, force = np.array([w, 0.0, 0.0]), np.array([0.0, 0.0, -op.gravity])
+    vectors = np.zeros((4, 6))
+    for row, (axis, scale) in enumerate(zip([0, 1, 0, 1], scales, strict=True)):
+        vectors[row, axis] = scale
+    case = strict.Case(0.0, 0.0, 0.0)
+    got, error = validity.impossible_fraction(op, "atan2", case, rate, force, vectors, kinds)
+    spread = vectors[:, :2]
     hits = _monte_carlo_fraction(spread, kinds, w, 400_000, seed=14)
-    se = binomial_close(got, hits)
+    se = math.sqrt(np.mean(hits) * (1 - np.mean(hits)) / hits.size)
+    assert abs(got - np.mean(hits)) <= 4 * math.hypot(se, error), (got, error, np.mean(hits), se)
     variance = np.array([validity.VARIANCE[k] for k in kinds])
-    matched = validity.impossible_fraction(OperatingPoint(latitude=0.0, alignment_time=T, earth_rate=w),
-                                           spread * np.sqrt(variance)[:, None], ["normal"] * 4,
-                                           np.array([w, 0.0]), None)
-    assert abs(matched - got) > 8 * se
+    matched, _ = validity.impossible_fraction(op, "atan2", case, rate, force,
+                                              vectors * np.sqrt(variance)[:, None], ["normal"] * 4)
+    if kinds[0] == "uniform":
+        assert abs(matched - got) > 8 * math.hypot(se, error)
+
+
+def test_a_levelling_far_from_linear_is_integrated_exactly():
+    """300 mg accelerometer biases (tilt errors of 0.3 rad) with a 3 °/h gyro at 45°: the reading
+    given the accelerometers' errors is exact (docs/model.md), and the fraction, with the stated
+    error of its integration over them, matches 400 000 units drawn here (SE ≈ 4·10⁻⁴) within
+    4 combined SE."""
+    data = spec_dict("mems7")
+    data["sensors"]["gyro"]["bias_repeatability"] = "3 deg/h"
+    data["sensors"]["accel"]["bias_repeatability"] = "300 mg"
+    spec = load_spec(data)
+    people = compute_budget(spec).validity.population
+    rate, force = truths(spec.op, people.fraction_case)
+    rng = np.random.default_rng(18)
+    n = 400_000
+    dw = rng.normal(0.0, math.hypot(3 * DEG_PER_H, 0.3 * ARW / math.sqrt(T)), (n, 3))
+    df = rng.normal(0.0, 300 * MG, (n, 3))
+    shift = level_xy(rate + dw, force + df, spec.op, "atan2") - level_xy(rate, force, spec.op, "atan2")
+    hits = np.hypot(shift[:, 0], shift[:, 1]) >= spec.op.horizontal_earth_rate
+    p = float(np.mean(hits))
+    se = math.sqrt(p * (1 - p) / n)
+    assert 0 < people.fraction_error < 0.01
+    assert abs(people.impossible_fraction - p) <= 4 * math.hypot(se, people.fraction_error)
 
 
 def test_a_bound_given_in_the_spec_is_drawn_uniformly():

@@ -31,6 +31,8 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from functools import lru_cache
+from statistics import NormalDist
 from typing import Literal
 
 import numpy as np
@@ -64,8 +66,12 @@ ANGLE_NODES = 256
 """Nodes of the trapezoidal rule over the polar angle of the impossible fraction."""
 SEARCH_NODES = 64
 """The same when only searching the case where the fraction is largest."""
-SHIFT_NODES = 512
-"""Points of the low-discrepancy rule over the uniform and triangular components."""
+SHIFT_NODES = 128
+"""Points of the low-discrepancy rule over the shifts (uniform, triangular and accelerometer
+components), per rotation."""
+ROTATIONS = 8
+"""Random rotations of that rule (Cranley–Patterson, fixed seed :data:`POPULATION_SEED`): the
+spread of their estimates gives the integration's standard error."""
 CORE_FLOOR = 1e-3
 """A floor on the normal core's standard deviation, × W (keeps a degenerate core invertible;
 it moves the fraction by the order of its square, 10⁻⁶)."""
@@ -114,7 +120,9 @@ class Population:
     bound ±a: uniform; a pulse value: the count's error, triangular over ±1 pulse).
 
     ``impossible_fraction``: the share of units whose horizontal-rate error leaves the azimuth
-    undetermined (:func:`undetermined`), at ``fraction_case``, the case where it is largest.
+    undetermined (:func:`undetermined`), at ``fraction_case``, the case where it is largest,
+    with ``fraction_error`` the error of its integration over the shifts
+    (:func:`impossible_fraction`).
     ``rms_first_order`` (rad): the first-order RMS azimuth error of all terms together at
     ``case``, the case where it is largest (the σ reading's RSS at one case, 1σ);
     ``rms_exact`` (rad) the exact estimator's RMS there, ``ratio`` exact/first order from
@@ -130,6 +138,7 @@ class Population:
     ratio_standard_error: float
     case: strict.Case | None
     units: int
+    fraction_error: float = 0.0
 
     @property
     def agrees(self) -> bool:
@@ -371,11 +380,10 @@ def population(op: OperatingPoint, algorithm: str, options: ModelOptions,
     Each per-axis component (and each independent time factor of a multi-position procedure,
     :func:`~gyroreq.model.strict.perturbation_factors`) of every given term is an independent
     unit variable u of :func:`distributions` times its perturbation of the mean outputs.
-    The impossible fraction is :func:`impossible_fraction` of the horizontal-rate error, taken
-    as linear in the errors (exact in the gyro errors for a given levelling; the levelling's
-    error enters to first order, a relative error of the order of the tilt error); the RMS is
-    the exact estimator on :data:`POPULATION_UNITS` units (:func:`population_rms`).
-    docs/model.md, "Validity".
+    The impossible fraction (:func:`impossible_fraction`) is taken at the case where it is
+    largest, searched with the horizontal-rate error linearised and every component normal of
+    its variance (:func:`_fraction`); the RMS is the exact estimator on
+    :data:`POPULATION_UNITS` units (:func:`population_rms`). docs/model.md, "Validity".
     """
     vectors, kinds = components(op, options, lin, values, level=level, uniform=uniform)
     if vectors.shape[1] == 0 or not case_list:
@@ -386,16 +394,17 @@ def population(op: OperatingPoint, algorithm: str, options: ModelOptions,
                        vectors)                                                         # (c, n, d)
     axes = [_domain_axis(op, algorithm, case, reading0[i]) for i, case in enumerate(case_list)]
     covariance = np.einsum("cnd,n,cne->cde", spread, variance, spread)
-    matched = _normal_fraction(op, covariance, reading0, axes, SEARCH_NODES)
+    matched = _zero_mean_fraction(op.horizontal_earth_rate, covariance, reading0, axes, SEARCH_NODES)
     k = int(np.argmax(matched))
-    fraction = impossible_fraction(op, spread[k], kinds, reading0[k], axes[k])
+    fraction, fraction_error = impossible_fraction(op, algorithm, case_list[k], lin.rate[k],
+                                                   lin.force[k], vectors[k], kinds)
     first = np.einsum("cnm,cm->cn", vectors, lin.gradient)
     j = int(np.argmax(np.einsum("cn,n->c", first**2, variance)))
     truth = float(_true_azimuth(op, [case_list[j]])[0])
     rms, ratio, error = population_rms(op, algorithm, case_list[j], lin.rate[j], lin.force[j],
                                        vectors[j], kinds, lin.gradient[j], truth)
     return Population(fraction, case_list[k], rms, None if ratio is None else ratio * rms, ratio,
-                      error, case_list[j], POPULATION_UNITS)
+                      error, case_list[j], POPULATION_UNITS, fraction_error)
 
 
 def distributions(values: np.ndarray, level: float, uniform: Sequence[bool] | np.ndarray | None,
@@ -458,83 +467,123 @@ def reading_jacobian(op: OperatingPoint, algorithm: str, rate: np.ndarray,
     return np.stack(columns, -1)
 
 
-def impossible_fraction(op: OperatingPoint, spread: np.ndarray, kinds: Sequence[Distribution],
-                        reading0: np.ndarray, axis: int | None) -> float:
-    """P(azimuth undetermined) for δ = Σ_j a_j·u_j at one case (``spread``: the a_j, (n, d)).
+def impossible_fraction(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.ndarray,
+                        force: np.ndarray, vectors: np.ndarray,
+                        kinds: Sequence[Distribution]) -> tuple[float, float]:
+    """P(azimuth undetermined) over the population at one case (``vectors`` (n, 6): each unit
+    variable's change of the mean outputs ω̃, f̃; ``rate``, ``force`` the true ones).
 
-    The normal u_j make a normal core N(0, C); the uniform and triangular ones (each above
-    :data:`NEGLIGIBLE_SHARE` of the variance; below it they join the core with their variance)
-    shift it by μ = Σ a_j·u_j, averaged over :data:`SHIFT_NODES` points of a low-discrepancy
-    sequence mapped through their inverse distribution functions. For each shift the
-    probability is a closed form on each ray of the whitened core (:func:`_ray_tail`),
-    integrated over the polar angle by the trapezoidal rule (:data:`ANGLE_NODES`); one gyro
-    (d = 1) is the normal tail of an interval. docs/model.md, "Validity".
+    The reading (:func:`horizontal_reading`) is linear in ω̃ for a given f̃, e = A(f̃)·ω̃ + c(f̃).
+    The normal components that change only rates make a normal core of covariance C_ω; every
+    other component (the accelerometers', which move the levelling, and the uniform and
+    triangular ones, each above :data:`NEGLIGIBLE_SHARE` of the reading's variance) is a
+    shift, over :data:`SHIFT_NODES` points of a low-discrepancy sequence through its inverse
+    distribution function. Given a shift, e is normal, of mean e(ω₀ + δω_s, f₀ + δf_s) and
+    covariance A(f̃_s)·C_ω·A(f̃_s)ᵀ, both exact; the probability of the undetermined set is a
+    closed form on each ray of its whitened coordinates (:func:`_ray_tail`), integrated over
+    the polar angle by the trapezoidal rule (:data:`ANGLE_NODES`); one gyro (d = 1) is the
+    normal tail of an interval. Components below the share join a normal of their linearised
+    variance. Returns (fraction, its integration error): the standard error of the mean of
+    the :data:`ROTATIONS` randomly rotated rules (0 without shifts; the quadrature over the
+    angle is exact to ~10⁻⁴ relative). docs/model.md, "Validity".
     """
+    w_h = op.horizontal_earth_rate
+    rate = np.asarray(rate, dtype=float)
+    force = np.asarray(force, dtype=float)
+    reading0 = horizontal_reading(op, algorithm, rate, force)                         # (d,)
+    axis = _domain_axis(op, algorithm, case, reading0)
+    spread = vectors @ reading_jacobian(op, algorithm, rate[None], force[None])[0].T   # (n, d)
     variance = np.array([VARIANCE[k] for k in kinds])
     weight = variance * np.sum(spread**2, -1)
     total = float(weight.sum())
     if total == 0.0:
-        return 0.0
-    shifted = np.array([k != "normal" for k in kinds]) & (weight > NEGLIGIBLE_SHARE * total)
-    core = np.einsum("nd,n,ne->de", spread[~shifted], variance[~shifted], spread[~shifted])
+        return 0.0, 0.0
+    core = np.all(vectors[:, 3:] == 0.0, axis=1) & np.array([k == "normal" for k in kinds])
+    shifted = ~core & (weight > NEGLIGIBLE_SHARE * total)
+    folded = ~core & ~shifted
+    rate_cov = np.einsum("nm,n,nk->mk", vectors[core, :3], variance[core], vectors[core, :3])
+    extra = np.einsum("nd,n,ne->de", spread[folded], variance[folded], spread[folded])
     if not shifted.any():
-        return float(_normal_fraction(op, core[None], reading0[None], [axis], ANGLE_NODES)[0])
-    points = _low_discrepancy(SHIFT_NODES, int(shifted.sum()))
-    units = np.stack([_inverse(kinds_j, points[:, n])
-                      for n, kinds_j in enumerate(k for k, s in zip(kinds, shifted, strict=True) if s)],
-                     -1)                                                                    # (s, m)
-    shifts = units @ spread[shifted]                                                       # (s, d)
-    return float(np.mean(_shifted_fraction(op, core, reading0, axis, shifts)))
+        gain = _rate_gain(op, algorithm, force[None])[0]                                   # (d, 3)
+        covariance = gain @ rate_cov @ gain.T + extra
+        return float(_zero_mean_fraction(w_h, covariance[None], reading0[None], [axis],
+                                         ANGLE_NODES)[0]), 0.0
+    chosen = [k for k, s in zip(kinds, shifted, strict=True) if s]
+    units = _unit_points(tuple(chosen))                                            # (R·S, m)
+    delta = units @ vectors[shifted]                                                       # (s, 6)
+    rate_s, force_s = rate + delta[:, :3], force + delta[:, 3:]
+    gain = _rate_gain(op, algorithm, force_s)                                              # (s, d, 3)
+    means = horizontal_reading(op, algorithm, rate_s, force_s) - reading0
+    covariance = gain @ rate_cov @ np.swapaxes(gain, -1, -2) + extra
+    finite = np.all(np.isfinite(means), -1) & np.all(np.isfinite(covariance), (-2, -1))
+    out = np.ones(len(means))  # an axis read as vertical: no azimuth at all
+    if finite.any():
+        rows = np.repeat(reading0[None], int(finite.sum()), 0)
+        out[finite] = _fraction(w_h, covariance[finite], means[finite], rows,
+                                [axis] * int(finite.sum()), ANGLE_NODES)
+    estimates = out.reshape(ROTATIONS, -1).mean(axis=1)
+    return float(np.mean(estimates)), float(np.std(estimates, ddof=1)) / math.sqrt(ROTATIONS)
 
 
-def _normal_fraction(op: OperatingPoint, covariance: np.ndarray, reading0: np.ndarray,
-                     axes: Sequence[int | None], nodes: int) -> np.ndarray:
-    """P(undetermined) for a zero-mean normal δ of ``covariance`` (c, d, d) at each case
-    (``nodes``: of the polar angle)."""
-    if covariance.shape[-1] == 2:
-        return _polar_fraction(op, covariance, reading0, axes, None, nodes)
-    zero = np.zeros((1, 1))
-    return np.array([_shifted_fraction(op, covariance[i], reading0[i], axes[i], zero)[0]
-                     for i in range(len(axes))])
+def _rate_gain(op: OperatingPoint, algorithm: str, force: np.ndarray) -> np.ndarray:
+    """A(f̃) of e = A(f̃)·ω̃ + c(f̃): (..., d, 3), exact (the reading is linear in the rates)."""
+    zero = np.zeros((*force.shape[:-1], 3))
+    offset = horizontal_reading(op, algorithm, zero, force)
+    return np.stack([horizontal_reading(op, algorithm, zero + np.eye(3)[j], force) - offset
+                     for j in range(3)], -1)
 
 
-def _shifted_fraction(op: OperatingPoint, core: np.ndarray, reading0: np.ndarray,
-                      axis: int | None, shifts: np.ndarray) -> np.ndarray:
-    """P(undetermined) for δ = μ + N(0, core) at one case, for each shift μ of ``shifts`` (s, d)."""
-    w_h = op.horizontal_earth_rate
-    if core.shape[-1] == 1:
-        sd = math.sqrt(max(float(core[0, 0]), (CORE_FLOOR * w_h) ** 2))
-        e0 = float(reading0[0])
-        low, high = -w_h, w_h
-        if axis is not None:  # the arccos argument (e0 + δ)/W must stay within ±1
-            low, high = max(low, -w_h - e0), min(high, w_h - e0)
-        mu = shifts[:, 0]
-        return _upper_tail((mu - low) / sd) + _upper_tail((high - mu) / sd)
-    return _polar_fraction(op, core[None], reading0[None], [axis], shifts, ANGLE_NODES)
+@lru_cache(maxsize=64)
+def _unit_points(kinds: tuple[Distribution, ...]) -> np.ndarray:
+    """:data:`ROTATIONS` × :data:`SHIFT_NODES` points of the unit variables ``kinds``, rotation
+    by rotation: the R_d sequence, rotated by a uniform vector mod 1, through their inverse
+    distribution functions (normal: :meth:`statistics.NormalDist.inv_cdf`)."""
+    base = _low_discrepancy(SHIFT_NODES, len(kinds))
+    turns = np.random.default_rng(POPULATION_SEED).uniform(0.0, 1.0, (ROTATIONS, 1, len(kinds)))
+    points = np.mod(base[None] + turns, 1.0).reshape(-1, len(kinds))
+    points = np.clip(points, 1e-12, 1.0 - 1e-12)  # a normal's quantile is finite
+    return np.stack([_inverse(kind, points[:, j]) for j, kind in enumerate(kinds)], -1)
 
 
-def _polar_fraction(op: OperatingPoint, covariance: np.ndarray, reading0: np.ndarray,
-                    axes: Sequence[int | None], shifts: np.ndarray | None,
-                    nodes: int) -> np.ndarray:
-    """P(undetermined) of δ = μ + N(0, C) in two dimensions, in polar coordinates of the
-    whitened core: the undetermined set is {ρ ≥ ρ_b(φ)} on each ray from δ = 0
-    (:func:`_boundary`), so P = (1/2π)∮ tail(ρ_b(φ)) dφ with a closed-form ray tail.
-    ``covariance`` (c, 2, 2); ``shifts`` (s, 2) at one case (c = 1), or None (μ = 0, every case).
-    Returns (c,) for μ = 0, else (s,)."""
-    w_h = op.horizontal_earth_rate
+def _zero_mean_fraction(w_h: float, covariance: np.ndarray, reading0: np.ndarray,
+                        axes: Sequence[int | None], nodes: int) -> np.ndarray:
+    """P(undetermined) for a zero-mean normal δ of ``covariance`` (r, d, d) per row."""
+    return _fraction(w_h, covariance, None, reading0, axes, nodes)
+
+
+def _fraction(w_h: float, covariance: np.ndarray, means: np.ndarray | None, reading0: np.ndarray,
+              axes: Sequence[int | None], nodes: int) -> np.ndarray:
+    """P(undetermined) of δ ~ N(mean, covariance) per row r: (r,).
+
+    Two dimensions: in polar coordinates of the whitened δ (C = L·Lᵀ, z = L⁻¹δ) the
+    undetermined set is {ρ ≥ ρ_b(φ)} on each ray from δ = 0 (:func:`_boundary`), so
+    P = (1/2π)∮ tail(ρ_b(φ)) dφ with the ray tail of :func:`_ray_tail` (zero mean:
+    e^{−ρ_b²/2}, the Rayleigh tail). One dimension: Q((μ − lo)/σ) + Q((hi − μ)/σ) for the
+    interval (lo, hi) of δ that keeps the reading determined. A core below
+    :data:`CORE_FLOOR`·W in SD is floored there.
+    """
+    rows = covariance.shape[0]
+    mu = np.zeros((rows, covariance.shape[-1])) if means is None else means
+    if covariance.shape[-1] == 1:
+        sd = np.sqrt(np.maximum(covariance[:, 0, 0], (CORE_FLOOR * w_h) ** 2))
+        e0 = reading0[:, 0]
+        axis = np.array([a is not None for a in axes])
+        low = np.where(axis, np.maximum(-w_h, -w_h - e0), -w_h)
+        high = np.where(axis, np.minimum(w_h, w_h - e0), w_h)
+        return _upper_tail((mu[:, 0] - low) / sd) + _upper_tail((high - mu[:, 0]) / sd)
     lam, vec = np.linalg.eigh(covariance)
     lam = np.maximum(lam, (CORE_FLOOR * w_h) ** 2)
     root = vec * np.sqrt(lam)[..., None, :]                                    # C = L·Lᵀ
     phi = 2.0 * math.pi * np.arange(nodes) / nodes
     v = np.stack([np.cos(phi), np.sin(phi)], -1)                                # (n, 2)
-    directions = np.matmul(v[None], np.swapaxes(root, -1, -2))                  # (c, n, 2)
+    directions = np.matmul(v[None], np.swapaxes(root, -1, -2))                  # (r, n, 2)
     length = np.sqrt(np.sum(directions**2, -1))
-    rho = _boundary(w_h, reading0, axes, directions / length[..., None]) / length   # (c, n)
-    if shifts is None:
+    rho = _boundary(w_h, reading0, axes, directions / length[..., None]) / length   # (r, n)
+    if means is None:
         return np.mean(np.exp(-0.5 * rho**2), axis=1)
-    m = np.linalg.solve(root[0], shifts.T).T                                    # (s, 2)
-    b = m @ v.T                                                                 # (s, n)
-    return np.mean(_ray_tail(rho[0][None, :], b, np.sum(m**2, -1)[:, None]), axis=1)
+    m = np.linalg.solve(root, mu[..., None])[..., 0]                            # (r, 2)
+    b = m @ v.T                                                                 # (r, n)
+    return np.mean(_ray_tail(rho, b, np.sum(m**2, -1)[:, None]), axis=1)
 
 
 def _ray_tail(rho: np.ndarray, b: np.ndarray, m2: np.ndarray) -> np.ndarray:
@@ -613,12 +662,13 @@ def _draw(rng: np.random.Generator, kind: Distribution, n: int) -> np.ndarray:
 
 
 def _inverse(kind: Distribution, t: np.ndarray) -> np.ndarray:
-    """The unit variable of ``kind`` at probabilities ``t`` ∈ (0, 1) (uniform or triangular)."""
+    """The unit variable of ``kind`` at probabilities ``t`` ∈ (0, 1)."""
     if kind == "uniform":
         return 2.0 * t - 1.0
     if kind == "triangular":
         return np.where(t < 0.5, np.sqrt(2.0 * t) - 1.0, 1.0 - np.sqrt(2.0 * (1.0 - t)))
-    raise ValueError(f"no inverse for a {kind} variable here")
+    quantile = NormalDist().inv_cdf
+    return np.array([quantile(float(x)) for x in t])
 
 
 def _low_discrepancy(n: int, dims: int) -> np.ndarray:

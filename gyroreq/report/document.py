@@ -112,6 +112,7 @@ def validity_document(result: BudgetResult) -> dict[str, Any] | None:
         "sum_first_order_arcmin": azimuth_arcmin(result.sum),
         "sum_exact_arcmin": None if total.ratio is None else azimuth_arcmin(result.sum * total.ratio),
         "impossible_fraction": people.impossible_fraction,
+        "impossible_fraction_error": people.fraction_error,
         "impossible_fraction_limit": checked.impossible_fraction_limit,
         "total_judged": "population_rms" if checked.combine == "rss" else "worst_sign_sum",
         "population": {

@@ -389,6 +389,10 @@ def _report_schema() -> Schema:
             "sum_first_order_arcmin": _arcmin("the worst-sign total, first order", null=True),
             "sum_exact_arcmin": _arcmin("the worst-sign total, exact estimator", null=True),
             "impossible_fraction": _ref("impossible_fraction"),
+            "impossible_fraction_error": _number("the standard error of its integration over the "
+                                                 "uniform, triangular and accelerometer components "
+                                                 "(0: none, the fraction is a closed-form "
+                                                 "quadrature)"),
             "impossible_fraction_limit": _number("the fraction above which the status is "
                                                  "gyrocompassing_impossible"),
             "total_judged": _enum(["population_rms", "worst_sign_sum"],
