@@ -48,13 +48,26 @@ def test_an_axis_read_as_vertical_in_the_single_axis_check(tmp_path, capsys):
 
 
 def test_the_latitude_plot_with_a_term_whose_figure_is_null(tmp_path, capsys):
-    """report HTML: a scale factor of 500e15 ppm (its own figure null) broke the plot's sort."""
+    """report HTML: a scale factor of 500e15 ppm (its own figure null) broke the plot's sort.
+    Such accelerometers now leave the azimuth undetermined for more than 1 % of the units
+    (gyrocompassing_impossible: the report draws no plot), so the plot is drawn here from the
+    report's document with its null figures."""
+    from gyroreq.analyses.reporting import build_report
+    from gyroreq.inputs.spec import load_spec
+    from gyroreq.report import plots
+    from gyroreq.report.i18n import Translator
+
     spec = mutant(tmp_path, SPECS / "balanced.yaml", "scale_factor: 500 ppm",
                   "scale_factor: 500e15 ppm")
     out = tmp_path / "r.html"
     assert main(["report", str(spec), "-o", str(out)]) in (0, 1)
     no_traceback(capsys)
-    assert "<svg" in out.read_text(encoding="utf-8")
+    assert "gyrocompassing impossible" in out.read_text(encoding="utf-8")
+    doc = build_report(load_spec(spec), with_curves=True, with_allocation=False).document
+    assert doc["validity"]["status"] == "gyrocompassing_impossible"
+    assert any(t["azimuth_error_arcmin"] is None for t in doc["terms"])
+    labels = {t["id"]: t["id"] for t in doc["terms"]}
+    assert "<svg" in plots.latitude_plot(doc, labels, Translator("en"))
 
 
 def test_a_vertical_axis_in_the_single_axis_estimator_warns_nothing(tmp_path, capsys):

@@ -513,8 +513,9 @@ def impossible_fraction(op: OperatingPoint, algorithm: str, case: strict.Case, r
     delta = units @ vectors[shifted]                                                       # (s, 6)
     rate_s, force_s = rate + delta[:, :3], force + delta[:, 3:]
     gain = _rate_gain(op, algorithm, force_s)                                              # (s, d, 3)
-    means = horizontal_reading(op, algorithm, rate_s, force_s) - reading0
-    covariance = gain @ rate_cov @ np.swapaxes(gain, -1, -2) + extra
+    with np.errstate(invalid="ignore"):
+        means = horizontal_reading(op, algorithm, rate_s, force_s) - reading0
+        covariance = gain @ rate_cov @ np.swapaxes(gain, -1, -2) + extra
     finite = np.all(np.isfinite(means), -1) & np.all(np.isfinite(covariance), (-2, -1))
     out = np.ones(len(means))  # an axis read as vertical: no azimuth at all
     if finite.any():
@@ -529,8 +530,9 @@ def _rate_gain(op: OperatingPoint, algorithm: str, force: np.ndarray) -> np.ndar
     """A(f̃) of e = A(f̃)·ω̃ + c(f̃): (..., d, 3), exact (the reading is linear in the rates)."""
     zero = np.zeros((*force.shape[:-1], 3))
     offset = horizontal_reading(op, algorithm, zero, force)
-    return np.stack([horizontal_reading(op, algorithm, zero + np.eye(3)[j], force) - offset
-                     for j in range(3)], -1)
+    with np.errstate(invalid="ignore"):  # an axis read as vertical: ∞ − ∞, left out by the caller
+        return np.stack([horizontal_reading(op, algorithm, zero + np.eye(3)[j], force) - offset
+                         for j in range(3)], -1)
 
 
 @lru_cache(maxsize=64)
