@@ -480,9 +480,9 @@ def impossible_fraction(op: OperatingPoint, algorithm: str, case: strict.Case, r
     shift, over :data:`SHIFT_NODES` points of a low-discrepancy sequence through its inverse
     distribution function. Given a shift, e is normal, of mean e(ω₀ + δω_s, f₀ + δf_s) and
     covariance A(f̃_s)·C_ω·A(f̃_s)ᵀ, both exact; the probability of the undetermined set is a
-    closed form on each ray of its whitened coordinates (:func:`_ray_tail`), integrated over
-    the polar angle by the trapezoidal rule (:data:`ANGLE_NODES`); one gyro (d = 1) is the
-    normal tail of an interval. Components below the share join a normal of their linearised
+    closed form on each ray from the mean in its whitened coordinates (:func:`_fraction`),
+    integrated over the polar angle by the trapezoidal rule (:data:`ANGLE_NODES`); one gyro
+    (d = 1) is the normal tail of an interval. Components below the share join a normal of their linearised
     variance. Returns (fraction, its integration error): the standard error of the mean of
     the :data:`ROTATIONS` randomly rotated rules (0 without shifts; the quadrature over the
     angle is exact to ~10⁻⁴ relative). docs/model.md, "Validity".
@@ -555,14 +555,17 @@ def _zero_mean_fraction(w_h: float, covariance: np.ndarray, reading0: np.ndarray
 
 def _fraction(w_h: float, covariance: np.ndarray, means: np.ndarray | None, reading0: np.ndarray,
               axes: Sequence[int | None], nodes: int) -> np.ndarray:
-    """P(undetermined) of δ ~ N(mean, covariance) per row r: (r,).
+    """P(undetermined) of δ ~ N(μ, C) per row r: (r,).
 
-    Two dimensions: in polar coordinates of the whitened δ (C = L·Lᵀ, z = L⁻¹δ) the
-    undetermined set is {ρ ≥ ρ_b(φ)} on each ray from δ = 0 (:func:`_boundary`), so
-    P = (1/2π)∮ tail(ρ_b(φ)) dφ with the ray tail of :func:`_ray_tail` (zero mean:
-    e^{−ρ_b²/2}, the Rayleigh tail). One dimension: Q((μ − lo)/σ) + Q((hi − μ)/σ) for the
-    interval (lo, hi) of δ that keeps the reading determined. A core below
-    :data:`CORE_FLOOR`·W in SD is floored there.
+    The determined set D is the disc |δ| < W, cut by the strip |e₀ + δ|_axis ≤ W where the
+    estimator has a domain: convex. Two dimensions: in polar coordinates about μ of the
+    whitened δ (C = L·Lᵀ, δ = μ + ρ·L·v, v = (cos φ, sin φ)) each ray meets D in one segment
+    [ρ_in, ρ_out] (:func:`_segment`), so P(D) = (1/2π)∮ (e^{−ρ_in²/2} − e^{−ρ_out²/2}) dφ and
+    P(undetermined) = (1/2π)∮ (1 − e^{−ρ_in²/2} + e^{−ρ_out²/2}) dφ, a bounded integrand
+    (μ = 0: e^{−ρ_out²/2}, the Rayleigh tail for the disc), by the trapezoidal rule over
+    ``nodes`` angles. One dimension: Q((μ − lo)/σ) + Q((hi − μ)/σ) for the interval (lo, hi)
+    of δ that keeps the reading determined. A core below :data:`CORE_FLOOR`·W in SD is
+    floored there.
     """
     rows = covariance.shape[0]
     mu = np.zeros((rows, covariance.shape[-1])) if means is None else means
@@ -578,45 +581,41 @@ def _fraction(w_h: float, covariance: np.ndarray, means: np.ndarray | None, read
     root = vec * np.sqrt(lam)[..., None, :]                                    # C = L·Lᵀ
     phi = 2.0 * math.pi * np.arange(nodes) / nodes
     v = np.stack([np.cos(phi), np.sin(phi)], -1)                                # (n, 2)
-    directions = np.matmul(v[None], np.swapaxes(root, -1, -2))                  # (r, n, 2)
-    length = np.sqrt(np.sum(directions**2, -1))
-    rho = _boundary(w_h, reading0, axes, directions / length[..., None]) / length   # (r, n)
-    if means is None:
-        return np.mean(np.exp(-0.5 * rho**2), axis=1)
-    m = np.linalg.solve(root, mu[..., None])[..., 0]                            # (r, 2)
-    b = m @ v.T                                                                 # (r, n)
-    return np.mean(_ray_tail(rho, b, np.sum(m**2, -1)[:, None]), axis=1)
+    directions = np.matmul(v[None], np.swapaxes(root, -1, -2))                  # (r, n, 2): L·v
+    enter, leave = _segment(w_h, mu, reading0, axes, directions)
+    outside = np.where(enter < leave, -np.expm1(-0.5 * enter**2) + np.exp(-0.5 * leave**2), 1.0)
+    return np.mean(outside, axis=1)
 
 
-def _ray_tail(rho: np.ndarray, b: np.ndarray, m2: np.ndarray) -> np.ndarray:
-    """2π ∫_ρ^∞ r·φ₂(r·v − m) dr for a unit-normal 2-D density centred at m, b = v·m:
-
-        e^{−(|m|² − 2ρb + ρ²)/2} + b·√(2π)·e^{−(|m|² − b²)/2}·Q(ρ − b),
-
-    Q the standard normal upper tail (μ = 0: e^{−ρ²/2}, the Rayleigh tail)."""
-    rho = np.minimum(rho, 1e6)  # an unbounded ray: both terms vanish
-    first = np.exp(-0.5 * (m2 - 2.0 * rho * b + rho**2))
-    second = b * math.sqrt(2.0 * math.pi) * np.exp(-0.5 * (m2 - b**2)) * _upper_tail(rho - b)
-    return first + second
-
-
-def _boundary(w_h: float, reading0: np.ndarray, axes: Sequence[int | None],
-              u: np.ndarray) -> np.ndarray:
-    """Distance from δ = 0 along unit directions ``u`` (c, n, 2) to the undetermined set at
-    each case (true readings ``reading0`` (c, 2)): W, or less where the estimated component
-    ``axes[c]`` leaves ±W first. Each part (outside the circle, beyond one of the two lines
-    |e0 + δ|_axis = W) is entered at most once along a ray from δ = 0 and never left, so the set
-    is {ρ ≥ boundary} on every ray."""
-    radius = np.full(u.shape[:2], w_h)
-    axis = np.array([-1 if a is None else a for a in axes])
-    if np.all(axis < 0):
-        return radius
-    pick = np.maximum(axis, 0)
-    uc = np.take_along_axis(u, pick[:, None, None], axis=2)[..., 0]                  # (c, n)
-    e0 = np.take_along_axis(reading0, pick[:, None], axis=1)                          # (c, 1)
+def _segment(w_h: float, mu: np.ndarray, reading0: np.ndarray, axes: Sequence[int | None],
+             directions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """[ρ_in, ρ_out] of the rays μ + ρ·d (ρ ≥ 0; ``directions`` d (r, n, 2), ``mu`` (r, 2))
+    within the determined set: the disc |δ| < W (a quadratic in ρ), cut by the strip
+    −W ≤ e₀ + δ ≤ W of component ``axes[r]`` (linear). ρ_in ≥ ρ_out: the ray misses it."""
+    m = mu[:, None, :]
+    a = np.sum(directions**2, -1)
+    b = np.sum(m * directions, -1)
+    c = np.sum(m**2, -1) - w_h**2
+    disc = b**2 - a * c
+    root = np.sqrt(np.maximum(disc, 0.0))
     with np.errstate(divide="ignore", invalid="ignore"):
-        leave = np.where(uc != 0.0, (w_h - np.sign(uc) * e0) / np.abs(uc), math.inf)
-    return np.where(axis[:, None] >= 0, np.minimum(radius, np.maximum(leave, 0.0)), radius)
+        enter = np.where(disc > 0, (-b - root) / a, math.inf)
+        leave = np.where(disc > 0, (-b + root) / a, -math.inf)
+    axis = np.array([-1 if x is None else x for x in axes])
+    if np.any(axis >= 0):
+        pick = np.maximum(axis, 0)
+        dc = np.take_along_axis(directions, pick[:, None, None], axis=2)[..., 0]        # (r, n)
+        start = (np.take_along_axis(reading0, pick[:, None], axis=1)
+                 + np.take_along_axis(mu, pick[:, None], axis=1))                       # (r, 1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            low, high = (-w_h - start) / dc, (w_h - start) / dc
+        inside = np.abs(start) <= w_h              # a ray along the strip stays in or out of it
+        first = np.where(dc != 0, np.minimum(low, high), np.where(inside, -math.inf, math.inf))
+        last = np.where(dc != 0, np.maximum(low, high), np.where(inside, math.inf, -math.inf))
+        strip = axis[:, None] >= 0
+        enter = np.where(strip, np.maximum(enter, first), enter)
+        leave = np.where(strip, np.minimum(leave, last), leave)
+    return np.maximum(enter, 0.0), leave
 
 
 def population_rms(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.ndarray,
