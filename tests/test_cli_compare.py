@@ -46,11 +46,18 @@ def test_example_spec_json_contract(capsys):
     assert cands == possible + impossible  # impossible candidates rank last
     margins = [c["margin_arcmin"] for c in possible]
     assert margins == sorted(margins, reverse=True)
-    # a unit whose horizontal-rate error reaches the horizontal Earth rate Ω·cos 45° = 10.6 °/h
+    # a unit whose horizontal-rate error reaches the horizontal Earth rate Ω·cos 45° = 10.6 °/h,
+    # at its stated values or for more than 1 % of its units
     w_deg_h = 7.2921150e-5 * math.cos(math.radians(45)) * 180 / math.pi * 3600
     for c in impossible:
         assert c["met"] is False and c["total_arcmin"] is None and c["margin_arcmin"] is None
-        assert f"≥ horizontal Earth rate {w_deg_h:.3g} °/h at 45" in c["validity"]["reason"]
+        reason = c["validity"]["reason"]
+        if c["validity"]["status"] == "impossible":
+            assert f"≥ horizontal Earth rate {w_deg_h:.3g} °/h at 45" in reason
+        else:
+            assert c["validity"]["status"] == "gyrocompassing_impossible"
+            assert c["validity"]["impossible_fraction"] > 0.01
+            assert f"(horizontal Earth rate {w_deg_h:.3g} °/h at 45" in reason
     top = cands[0]
     # σ reading with atan2: both the bias and the ARW combine by RSS over the gyros, with no
     # methodic factor: 0.0035 °/h / W = 1.13′ against R/(W·√T) = 0.002 °/√h / √(1/6 h) / W
