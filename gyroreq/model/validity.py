@@ -482,10 +482,10 @@ def impossible_fraction(op: OperatingPoint, algorithm: str, case: strict.Case, r
     covariance A(f̃_s)·C_ω·A(f̃_s)ᵀ, both exact; the probability of the undetermined set is a
     closed form on each ray from the mean in its whitened coordinates (:func:`_fraction`),
     integrated over the polar angle by the trapezoidal rule (:data:`ANGLE_NODES`); one gyro
-    (d = 1) is the normal tail of an interval. Components below the share join a normal of their linearised
-    variance. Returns (fraction, its integration error): the standard error of the mean of
-    the :data:`ROTATIONS` randomly rotated rules (0 without shifts; the quadrature over the
-    angle is exact to ~10⁻⁴ relative). docs/model.md, "Validity".
+    (d = 1) is the normal tail of an interval. Components below the share join a normal of
+    their linearised variance. Returns (fraction, its integration error): the standard error
+    of the mean of the :data:`ROTATIONS` randomly rotated rules (0 without shifts; the
+    quadrature over the angle is exact to ~10⁻⁴ relative). docs/model.md, "Validity".
     """
     w_h = op.horizontal_earth_rate
     rate = np.asarray(rate, dtype=float)
