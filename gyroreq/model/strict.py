@@ -716,6 +716,17 @@ CANCELLED = 1e-12
 """A demodulated sum below this fraction of the sum of its dwells' magnitudes is a cancellation."""
 
 
+def perturbation_factors(lin: Linearization, op: OperatingPoint, options: ModelOptions,
+                         term_id: str) -> np.ndarray:
+    """P_kr of one term: (cases, components, r, 6), P_kr = Σ_p L_pr·D_p·P_k(p) per unit.
+
+    Each of the r columns of the time law L is an independent unit variable (one factor for
+    one position); :func:`perturbation` combines them into the realising change of each
+    component, the population of :mod:`gyroreq.model.validity` draws them one by one.
+    """
+    return _factors(lin, op, options, term_id)[0]
+
+
 def perturbation(lin: Linearization, op: OperatingPoint, options: ModelOptions,
                  term_id: str) -> np.ndarray:
     """P_k of one term: (cases, components, 6), the case-frame mean outputs' change per unit.
@@ -731,6 +742,14 @@ def perturbation(lin: Linearization, op: OperatingPoint, options: ModelOptions,
     return _realised(lin, op, options, term_id)[0]
 
 
+def dwell_perturbation_factors(lin: Linearization, op: OperatingPoint, options: ModelOptions,
+                               term_id: str) -> np.ndarray:
+    """:func:`perturbation_factors` per dwell: (cases, components, P, r, 6), L_pr·P_k(p), the
+    body-frame change of dwell p's mean outputs per unit of factor r (the population of
+    :mod:`gyroreq.model.validity` draws the factors one by one for a turned unit)."""
+    return _factors(lin, op, options, term_id)[1]
+
+
 def dwell_perturbation(lin: Linearization, op: OperatingPoint, options: ModelOptions,
                        term_id: str) -> np.ndarray:
     """The body-frame change of each dwell's mean outputs that realises :func:`perturbation`:
@@ -740,9 +759,10 @@ def dwell_perturbation(lin: Linearization, op: OperatingPoint, options: ModelOpt
     return _realised(lin, op, options, term_id)[1]
 
 
-def _realised(lin: Linearization, op: OperatingPoint, options: ModelOptions,
-              term_id: str) -> tuple[np.ndarray, np.ndarray]:
-    """(:func:`perturbation`, :func:`dwell_perturbation`) of one term."""
+def _factors(lin: Linearization, op: OperatingPoint, options: ModelOptions,
+             term_id: str) -> tuple[np.ndarray, np.ndarray]:
+    """(P_kr (cases, components, r, 6), each dwell's L_pr·P_k(p) (cases, components, P, r, 6))
+    of one term; in P_kr what the turns cancel is exactly 0 (not 1e-16 of rounding)."""
     term = TERM_BY_ID[term_id]
     function = TERM_FUNCTIONS[term_id]
     factors = time_factors(op.procedure, op.alignment_time, term.time, options.in_run,
@@ -757,9 +777,16 @@ def _realised(lin: Linearization, op: OperatingPoint, options: ModelOptions,
         total = share if total is None else total + share
         scale = np.abs(share) if scale is None else scale + np.abs(share)
     assert total is not None and scale is not None
-    if op.procedure.indexed:  # what cancels, cancels exactly (not to 1e-16 of rounding)
+    if op.procedure.indexed:
         total = np.where(np.abs(total) <= CANCELLED * scale, 0.0, total)
-    by_dwell = np.stack(dwells, axis=2)                                               # (c, k, P, r, 6)
+    return total, np.stack(dwells, axis=2)
+
+
+def _realised(lin: Linearization, op: OperatingPoint, options: ModelOptions,
+              term_id: str) -> tuple[np.ndarray, np.ndarray]:
+    """(:func:`perturbation`, :func:`dwell_perturbation`) of one term."""
+    term = TERM_BY_ID[term_id]
+    total, by_dwell = _factors(lin, op, options, term_id)
     if total.shape[2] == 1:
         return total[:, :, 0, :], by_dwell[:, :, :, 0, :]
     c = np.einsum("ckrm,cm->ckr", total, lin.gradient)
