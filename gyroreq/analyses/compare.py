@@ -33,7 +33,7 @@ from gyroreq.inputs.allocation_spec import AllocationSpec, Scenario, parse_alloc
 from gyroreq.inputs.catalogue import catalogue_paths, is_catalogue
 from gyroreq.inputs.datasheet import Datasheet, DatasheetValue, load_datasheet
 from gyroreq.inputs.spec import Spec
-from gyroreq.model import ModelOptions, OperatingPoint, sensitivities, validity
+from gyroreq.model import ModelOptions, OperatingPoint, sensitivities, sensitivities_over_time, validity
 from gyroreq.model.combination import combine_rss, combine_sum, contributions
 from gyroreq.model.validity import Validity
 from gyroreq.numbers import ARCMIN
@@ -283,7 +283,8 @@ class TimeLaw:
     s0: np.ndarray
     p: np.ndarray
 
-    def at(self, t: float) -> np.ndarray:
+    def at(self, t: float | np.ndarray) -> np.ndarray:
+        """s_i at T = ``t`` (s; an array of shape (n, 1): one row per time)."""
         return self.s0 * (t / self.t0) ** self.p
 
 
@@ -315,19 +316,20 @@ def readiness_time(ops: Sequence[OperatingPoint], options: ModelOptions, values_
     """The shortest alignment time T at which the total meets ``target`` at every ``op``.
 
     ``None`` if no T up to 10⁷ s does (the time-independent terms alone exceed the
-    target). Bisection on log T: the total falls monotonically with T (noise terms as
-    T^−½, pulse values as T^−1). Returns the lower end of the range (1 s) if even that
-    meets the target. ``laws`` (one per op, or None) make each evaluation a product of
-    powers instead of a model call.
+    target). The search of :func:`~gyroreq.solve.inverse.shortest_time` on the largest total
+    over the ops, each batch of times in one evaluation per op. Returns the lower end of the
+    range (1 s) if even that meets the target. ``laws`` (one per op, or None) make each
+    evaluation a product of powers instead of a model call
+    (:func:`~gyroreq.model.sensitivities_over_time`).
     """
     totals = combine_sum if combine == "sum" else combine_rss
 
-    def total(t: float) -> float:
-        worst = 0.0
+    def total(times: np.ndarray) -> np.ndarray:
+        worst = np.zeros(len(times))
         for op, law in zip(ops, laws, strict=True):
-            sens = law.at(t) if law is not None else \
-                sensitivities(op.with_(alignment_time=t), options)
-            worst = max(worst, float(totals(contributions(sens, values_si))))
+            sens = law.at(times[:, None]) if law is not None else \
+                sensitivities_over_time(op, options, times)
+            worst = np.maximum(worst, np.asarray(totals(contributions(sens, values_si), axis=1)))
         return worst
 
     exact = all(law is not None for law in laws)

@@ -8,6 +8,8 @@ from __future__ import annotations
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from gyroreq.model.operating_point import (
     ModelDomainError,
     ModelOptions,
@@ -17,8 +19,6 @@ from gyroreq.model.operating_point import (
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
-
-    import numpy as np
 
 __all__ = ["ModelDomainError", "ModelOptions", "OperatingPoint", "estimator", "sensitivities",
            "sensitivities_over_latitude", "sensitivities_over_time"]
@@ -39,11 +39,14 @@ def sensitivities_over_time(op: OperatingPoint, options: ModelOptions,
 
     Row t equals :func:`sensitivities` at ``op.with_(alignment_time=times[t])``. ``strict``
     evaluates all times in one batch (the linearisation does not depend on T, only the time
-    laws do: :func:`gyroreq.model.strict.sensitivities_over_time`); ``paper`` evaluates them
-    one by one.
+    laws do: :func:`gyroreq.model.strict.sensitivities_over_time`, to ~1e-15); ``paper``
+    evaluates its closed forms on the array of times (the same numbers:
+    :func:`gyroreq.model.paper.sensitivities_over_time`).
     """
     if options.form == "paper":
-        return _one_by_one(op, options, "alignment_time", times)
+        from gyroreq.model import paper
+
+        return paper.sensitivities_over_time(op, options, np.asarray(times, dtype=float))
     from gyroreq.model import strict
 
     return strict.sensitivities_over_time(op, options, times)
@@ -66,8 +69,6 @@ def sensitivities_over_latitude(op: OperatingPoint, options: ModelOptions,
 
 def _one_by_one(op: OperatingPoint, options: ModelOptions, attribute: str,
                 values: Sequence[float] | np.ndarray) -> np.ndarray:
-    import numpy as np
-
     from gyroreq.terms import TERM_IDS
 
     rows = [sensitivities(op.with_(**{attribute: float(v)}), options) for v in values]

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -40,7 +40,8 @@ class PaperGeometry:
     c: float         # 1/cos ψ'
     tilt: float      # θ
     gravity: float
-    time: float
+    time: float | np.ndarray
+    """T (s), or an array of alignment times (:func:`sensitivities_over_time`)."""
     three_axis: bool
 
 
@@ -87,14 +88,14 @@ def gyro_misalignment(geo: PaperGeometry, options: ModelOptions) -> float:
     return geo.tan_lat * geo.c
 
 
-def gyro_quantization(geo: PaperGeometry, options: ModelOptions) -> float:
+def gyro_quantization(geo: PaperGeometry, options: ModelOptions) -> float | np.ndarray:
     """s = k_q·c/(W·T): a pulse value μ gives a mean-rate error k_q·μ/T."""
     return options.quantization_factor * geo.c / (geo.w_h * geo.time)
 
 
-def gyro_random_walk(geo: PaperGeometry, options: ModelOptions) -> float:
+def gyro_random_walk(geo: PaperGeometry, options: ModelOptions) -> float | np.ndarray:
     """s = c/(W·√T): σ of the T-average of white rate noise of density R is R/√T."""
-    return geo.c / (geo.w_h * math.sqrt(geo.time))
+    return geo.c / (geo.w_h * np.sqrt(geo.time))
 
 
 def gyro_g_sensitivity(geo: PaperGeometry, options: ModelOptions) -> float:
@@ -103,9 +104,9 @@ def gyro_g_sensitivity(geo: PaperGeometry, options: ModelOptions) -> float:
     return geo.c * geo.gravity * math.cos(geo.tilt) / geo.w_h
 
 
-def gyro_rate_random_walk(geo: PaperGeometry, options: ModelOptions) -> float:
+def gyro_rate_random_walk(geo: PaperGeometry, options: ModelOptions) -> float | np.ndarray:
     """s = c·√(T/3)/W: a bias random walk K·W(t) averaged over T has σ K·√(T/3)."""
-    return geo.c * math.sqrt(geo.time / 3.0) / geo.w_h
+    return geo.c * np.sqrt(geo.time / 3.0) / geo.w_h
 
 
 def accel_bias_repeatability(geo: PaperGeometry, options: ModelOptions) -> float:
@@ -128,15 +129,15 @@ def accel_misalignment(geo: PaperGeometry, options: ModelOptions) -> float:
     return geo.tan_lat * geo.c * math.tan(geo.tilt)
 
 
-def accel_quantization(geo: PaperGeometry, options: ModelOptions) -> float:
+def accel_quantization(geo: PaperGeometry, options: ModelOptions) -> float | np.ndarray:
     """s = k_q·t·c/(g·T·cos θ): mean-force error k_q·q/T → tilt error."""
     return (options.quantization_factor * geo.tan_lat * geo.c
             / (geo.gravity * geo.time * math.cos(geo.tilt)))
 
 
-def accel_velocity_random_walk(geo: PaperGeometry, options: ModelOptions) -> float:
+def accel_velocity_random_walk(geo: PaperGeometry, options: ModelOptions) -> float | np.ndarray:
     """s = t·c/(g cos θ·√T): white force noise averaged over T is a tilt error of σ VRW/(√T·g cos θ)."""
-    return geo.tan_lat * geo.c / (geo.gravity * math.cos(geo.tilt) * math.sqrt(geo.time))
+    return geo.tan_lat * geo.c / (geo.gravity * math.cos(geo.tilt) * np.sqrt(geo.time))
 
 
 def indexing_angle_error(geo: PaperGeometry, options: ModelOptions) -> float:
@@ -150,7 +151,7 @@ def indexing_repeatability(geo: PaperGeometry, options: ModelOptions) -> float:
     return 0.0
 
 
-PaperFunction = Callable[[PaperGeometry, ModelOptions], float]
+PaperFunction = Callable[[PaperGeometry, ModelOptions], float | np.ndarray]
 
 TERM_FUNCTIONS: dict[str, PaperFunction] = {tid: globals()[function_name(tid)] for tid in TERM_IDS}
 """Each term id → the function of this module named after it (see :func:`~gyroreq.terms.function_name`)."""
@@ -160,3 +161,18 @@ def sensitivities(op: OperatingPoint, options: ModelOptions) -> np.ndarray:
     """s_i of the paper model in the order of :data:`gyroreq.terms.TERMS`."""
     geo = geometry(op)
     return np.array([TERM_FUNCTIONS[tid](geo, options) for tid in TERM_IDS])
+
+
+def sensitivities_over_time(op: OperatingPoint, options: ModelOptions,
+                            times: np.ndarray) -> np.ndarray:
+    """s_i at each alignment time of ``times``: (len(times), terms), TERMS order.
+
+    The closed forms with T an array: row t is :func:`sensitivities` at
+    ``op.with_(alignment_time=times[t])``, the same number (the same IEEE operations, element
+    by element; a term without T is repeated).
+    """
+    times = np.asarray(times, dtype=float).reshape(-1)
+    geo = replace(geometry(op), time=times)
+    columns = [np.broadcast_to(np.asarray(TERM_FUNCTIONS[tid](geo, options), dtype=float),
+                               times.shape) for tid in TERM_IDS]
+    return np.stack(columns, axis=-1) if columns else np.empty((len(times), 0))

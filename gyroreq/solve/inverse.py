@@ -20,7 +20,7 @@ from gyroreq.errors import InfeasibleError, InputError
 from gyroreq.inputs.allocation_spec import AllocationSpec, Scenario, parse_allocation
 from gyroreq.inputs.spec import Requirement, Spec
 from gyroreq.inputs.units import in_unit
-from gyroreq.model import ModelDomainError, sensitivities
+from gyroreq.model import ModelDomainError, sensitivities, sensitivities_over_time
 from gyroreq.model.combination import combine_rss, combine_sum, contributions
 from gyroreq.numbers import ARCMIN
 from gyroreq.solve.allocate import Allocation, AllocationProblem, InfeasibleAllocationError, allocate
@@ -217,48 +217,166 @@ T_MAX = 1e16
 """'Infinite' alignment time (s): the noise terms are then ≈ 1e-7 of their 6-min value."""
 
 
-def shortest_time(total: Callable[[float], float], target: float, lo: float, hi: float,
+SEARCH_GRID = 17
+"""Points of the first batch of the readiness search, log-spaced over the range (a factor of
+~15 in T apart over [T_MIN, T_MAX])."""
+LEAST_WIDTH = 1e-8
+"""Width in log T of the bracket of the least total at which its search stops. Each term
+scales as T^p with |p| ≤ 1, so |d²ΔA/d(log T)²| ≤ 2·ΔA (RSS; ΔA for a sum), and the least
+found is within 2·(LEAST_WIDTH)²/2 = 1e-16 of the least (relative): to rounding."""
+LEAST_RTOL = 4e-15
+"""The least total is taken as found when the evaluations bound it to this fraction of its
+square (:func:`_least_known`): a few units of rounding."""
+LADDER = 30.0
+"""Ratio of the offsets from an interpolated estimate at which a round evaluates the total."""
+EVEN_POINTS = 3
+"""Evenly spaced points a round adds to each bracket: whatever the estimate, the bracket of
+the least shrinks by at least (3 + 1)/2 and that of the crossing by 3 + 1 a round."""
+MAX_ROUNDS = 200
+
+
+def shortest_time(totals: Callable[[np.ndarray], np.ndarray], target: float, lo: float, hi: float,
                   rtol: float = 1e-10) -> tuple[float | None, float, float]:
     """(shortest T in [lo, hi] with total(T) ≤ target, or None; the least total; its T).
 
-    The total is a combination (RSS or sum) of terms that scale as T^p: p = −1 (pulse
-    values), −½ (white noise), 0 (biases, scale factors, skews) and +½ (a rate random
-    walk), so it falls and, with a rate random walk, rises again: it is unimodal in
-    log T. The minimum is found by golden-section search on log T, the crossing by
-    bisection on log T to its left.
+    ``totals`` evaluates the total at an array of alignment times, in one batch (e.g.
+    :func:`gyroreq.model.sensitivities_over_time`). The total is a combination (RSS or sum)
+    of terms that scale as T^p: p = −1 (pulse values), −½ (white noise), 0 (biases, scale
+    factors, skews) and +½ (a rate random walk), so it falls and, with a rate random walk,
+    rises again: it is unimodal in log T. Every evaluation is kept in a pool sorted by T:
+    the least pooled total and its two neighbours bracket the least of the total, and the
+    first pooled T that meets the target and the one before it bracket the crossing. Each
+    round evaluates, in one batch, points inside both brackets: a ladder at offsets w/30,
+    w/900, … (w the bracket's width in log T) on either side of an estimate (the vertex of
+    the parabola through the least's three points; the secant of log ΔA against log T
+    between the crossing's two), and :data:`EVEN_POINTS` evenly spaced ones. The brackets
+    only ever hold what was evaluated, so the answer's precision does not depend on the
+    estimates (they make it quick: the ladder point next to the answer is ~w² from it).
+    Stops when the least's bracket is :data:`LEAST_WIDTH` wide and the crossing's within
+    ``rtol`` (T_hi/T_lo − 1 ≤ rtol; the T returned is the end that meets the target).
     """
-    a, b = math.log(lo), math.log(hi)
-    ratio = (math.sqrt(5.0) - 1.0) / 2.0
-    c, d = b - ratio * (b - a), a + ratio * (b - a)
-    fc, fd = total(math.exp(c)), total(math.exp(d))
-    while b - a > 1e-12:
-        if fc <= fd:
-            b, d, fd = d, c, fc
-            c = b - ratio * (b - a)
-            fc = total(math.exp(c))
-        else:
-            a, c, fc = c, d, fd
-            d = a + ratio * (b - a)
-            fd = total(math.exp(d))
-    t_best = math.exp((a + b) / 2)
-    candidates = [(total(t), t) for t in (lo, t_best, hi)]
-    least, t_best = min(candidates)
+    times = np.geomspace(lo, hi, SEARCH_GRID)
+    values = _finite_totals(totals, times)
+    for _ in range(MAX_ROUNDS):
+        k = int(np.argmin(values))  # the first of equal least totals: the shortest T
+        a, c = max(k - 1, 0), min(k + 1, len(times) - 1)
+        batch = []
+        if math.log(times[c] / times[a]) > LEAST_WIDTH and not _least_known(times[a:c + 1],
+                                                                            values[a:c + 1]):
+            batch.append(_least_points(times[a], times[k], times[c],
+                                       values[a], values[k], values[c]))
+        if values[k] <= target:
+            j = int(np.argmax(values <= target))
+            if j > 0 and times[j] / times[j - 1] - 1.0 > rtol:
+                batch.append(_crossing_points(times[j - 1], times[j], values[j - 1], values[j],
+                                              target, rtol))
+        points = _fresh(np.concatenate(batch), times) if batch else np.empty(0)
+        if not len(points):
+            break
+        times = np.concatenate([times, points])
+        values = np.concatenate([values, _finite_totals(totals, points)])
+        order = np.argsort(times, kind="stable")
+        times, values = times[order], values[order]
+    k = int(np.argmin(values))
+    least, t_least = float(values[k]), float(times[k])
     if least > target:
-        return None, least, t_best
-    low, high = lo, t_best
-    if total(low) <= target:
-        return low, least, t_best
-    while high / low - 1.0 > rtol:
-        mid = math.sqrt(low * high)
-        low, high = (low, mid) if total(mid) <= target else (mid, high)
-    return high, least, t_best
+        return None, least, t_least
+    return float(times[int(np.argmax(values <= target))]), least, t_least
+
+
+SEPARATION = 1e-14
+"""Points closer than this in log T to a pooled one or to each other are not evaluated (two
+brackets may ask for the same T up to rounding)."""
+
+
+def _fresh(points: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """``points`` (sorted, unique) less those within :data:`SEPARATION` of each other or of
+    the pooled ``times`` (sorted)."""
+    x = np.log(np.unique(points))
+    if not len(x):
+        return x
+    x = x[np.concatenate([[True], np.diff(x) > SEPARATION])]
+    pooled = np.log(times)
+    at = np.searchsorted(pooled, x)
+    gap = np.minimum(np.abs(x - pooled[np.clip(at - 1, 0, len(pooled) - 1)]),
+                     np.abs(x - pooled[np.clip(at, 0, len(pooled) - 1)]))
+    return np.exp(x[gap > SEPARATION])
+
+
+def _least_known(times: np.ndarray, values: np.ndarray) -> bool:
+    """Whether three pooled points (the least in the middle) bound the least total to
+    :data:`LEAST_RTOL` of its square F = ΔA².
+
+    F is convex in x = log T where each term is a power of T (a sum of e^(2p·x) for an RSS;
+    the square of a sum of e^(p·x)), so on [x_a, x_b] it lies above the line through
+    (x_b, F_b) and (x_c, F_c), and on [x_b, x_c] above the line through (x_a, F_a) and
+    (x_b, F_b): the least of F on [x_a, x_c] is at least F_b − δ, δ the larger of
+    (F_c − F_b)·(x_b − x_a)/(x_c − x_b) and (F_a − F_b)·(x_c − x_b)/(x_b − x_a). This
+    ends the search where the total is flat to rounding (the noise terms averaged out and
+    no rate random walk), which a width in log T would not. An end of the range (no
+    neighbour on one side) is left to the width.
+    """
+    if len(times) < 3:
+        return False
+    xa, xb, xc = np.log(times)
+    fa, fb, fc = values.astype(float) ** 2
+    if not (math.isfinite(fa) and math.isfinite(fc)):
+        return False
+    delta = max((fc - fb) * (xb - xa) / (xc - xb), (fa - fb) * (xc - xb) / (xb - xa))
+    return delta <= LEAST_RTOL * fb
+
+
+def _finite_totals(totals: Callable[[np.ndarray], np.ndarray], times: np.ndarray) -> np.ndarray:
+    """The totals at ``times``, NaN read as +inf (never the least, never meeting a target)."""
+    out = np.asarray(totals(times), dtype=float).reshape(len(times))
+    return np.where(np.isnan(out), np.inf, out)
+
+
+def _ladder(low: float, high: float, estimate: float, finest: float) -> np.ndarray:
+    """Points of ]low, high[ (log T): ``estimate`` ± w/:data:`LADDER`, w/LADDER², … down to ``finest``
+    (w = high − low), the estimate itself and :data:`EVEN_POINTS` evenly spaced ones."""
+    width = high - low
+    steps = []
+    step = width / LADDER
+    while step >= finest:
+        steps.append(step)
+        step /= LADDER
+    offsets = np.array(steps)
+    x = np.concatenate([[estimate], estimate - offsets, estimate + offsets,
+                        low + width * np.arange(1, EVEN_POINTS + 1) / (EVEN_POINTS + 1)])
+    return x[(x > low) & (x < high)]
+
+
+def _least_points(ta: float, tb: float, tc: float, fa: float, fb: float, fc: float) -> np.ndarray:
+    """The next times (s) inside the least's bracket [ta, tc] (tb the least pooled, fb ≤ fa, fc)."""
+    xa, xb, xc = math.log(ta), math.log(tb), math.log(tc)
+    estimate = xb
+    if xa < xb < xc and math.isfinite(fa) and math.isfinite(fc):
+        num = (xb - xa) ** 2 * (fb - fc) - (xb - xc) ** 2 * (fb - fa)
+        den = (xb - xa) * (fb - fc) - (xb - xc) * (fb - fa)
+        if den != 0.0:
+            estimate = min(max(xb - 0.5 * num / den, xa), xc)
+    return np.exp(_ladder(xa, xc, estimate, LEAST_WIDTH / 4))
+
+
+def _crossing_points(ta: float, tb: float, fa: float, fb: float, target: float,
+                     rtol: float) -> np.ndarray:
+    """The next times (s) inside the crossing's bracket ]ta, tb] (fa > target ≥ fb)."""
+    xa, xb = math.log(ta), math.log(tb)
+    estimate = 0.5 * (xa + xb)
+    if fb > 0.0 and math.isfinite(fa) and target > 0.0:
+        ga, gb = math.log(fa / target), math.log(fb / target)
+        if ga > gb:
+            estimate = xa + (xb - xa) * ga / (ga - gb)
+    return np.exp(_ladder(xa, xb, estimate, rtol / 4))
 
 
 def solve_readiness(spec: Spec, rtol: float = 1e-10) -> Readiness:
     """Shortest T with ΔA(T) ≤ target (:func:`shortest_time`); ``limit`` is the least ΔA of any T.
 
     T is the total time, the procedure's turns included (the search starts where the turns
-    leave a dwell: T > n_t·τ_i).
+    leave a dwell: T > n_t·τ_i). Every evaluation is a batch of times
+    (:func:`gyroreq.model.sensitivities_over_time`).
     """
     req = spec.requirement
     if req is None:
@@ -271,23 +389,28 @@ def solve_readiness(spec: Spec, rtol: float = 1e-10) -> Readiness:
     combine = combine_rss if req.combine == "rss" else combine_sum
     spec_sensitivities(spec)  # a domain error names the spec's field
 
-    def total(t: float) -> float:
-        return float(combine(contributions(sensitivities(spec.op.with_(alignment_time=t),
-                                                         spec.options), values)))
+    def errors(times: Sequence[float] | np.ndarray) -> np.ndarray:
+        """ΔA_i (rad) at each T: (len(times), terms)."""
+        return contributions(sensitivities_over_time(spec.op, spec.options, times), values)
+
+    def totals(times: np.ndarray) -> np.ndarray:
+        return np.asarray(combine(errors(times), axis=1))
 
     target = req.azimuth
     base = spec.op.alignment_time
     turning = spec.op.procedure.turns * spec.op.procedure.index_time  # no dwell before it
-    t_star, limit, t_least = shortest_time(total, target, turning + T_MIN, T_MAX, rtol)
+    t_star, limit, t_least = shortest_time(totals, target, turning + T_MIN, T_MAX, rtol)
     floor: tuple[tuple[str, float], ...] = ()
     if t_star is None:
         grid = [base * f for f in (0.25, 1.0, 4.0, 16.0, 64.0)]
-        parts = contributions(sensitivities(spec.op.with_(alignment_time=t_least), spec.options),
-                              values)
-        floor = floor_terms(np.asarray(parts, dtype=float), req.combine)
     else:
         grid = sorted({t_star * f for f in (0.25, 0.5, 1.0, 2.0, 4.0)} | {base})
-    curve = [(t, total(t)) for t in grid if t > turning]  # a shorter T leaves no dwell
+    grid = [t for t in grid if t > turning]  # a shorter T leaves no dwell
+    parts = errors([t_least, *grid])  # the floor's T and the curve: one batch
+    if t_star is None:
+        floor = floor_terms(np.asarray(parts[0], dtype=float), req.combine)
+    curve_totals = np.asarray(combine(parts[1:], axis=1))
+    curve = [(t, float(total)) for t, total in zip(grid, curve_totals, strict=True)]
     return Readiness(t_star is not None, t_star, limit, target, req.combine, base, curve, floor)
 
 
