@@ -53,26 +53,29 @@ def sensitivities_over_time(op: OperatingPoint, options: ModelOptions,
 
 
 def sensitivities_over_latitude(op: OperatingPoint, options: ModelOptions,
-                                latitudes: Sequence[float] | np.ndarray) -> np.ndarray:
+                                latitudes: Sequence[float] | np.ndarray,
+                                gravities: Sequence[float] | np.ndarray | None = None,
+                                ) -> np.ndarray:
     """The sensitivities at each latitude (rad) of ``latitudes``: (len(latitudes), terms).
 
-    Row j equals :func:`sensitivities` at ``op.with_(latitude=latitudes[j])`` (``strict``:
-    to ~1e-15, all latitudes together, :func:`gyroreq.model.strict.sensitivities_over_latitude`;
-    ``paper``: one by one).
+    Row j equals :func:`sensitivities` at ``op.with_(latitude=latitudes[j])``, or with
+    ``gravities`` (m/s², one per latitude) at ``op.with_(latitude=latitudes[j],
+    gravity=gravities[j])`` (``strict``: to ~1e-15, all latitudes together,
+    :func:`gyroreq.model.strict.sensitivities_over_latitude`; ``paper``: one by one).
     """
     if options.form == "paper":
-        return _one_by_one(op, options, "latitude", latitudes)
+        lats = np.asarray(latitudes, dtype=float).reshape(-1)
+        gs = np.full(len(lats), op.gravity) if gravities is None else np.asarray(gravities, float)
+        if gs.shape != lats.shape:
+            raise ValueError(f"expected one gravity per latitude, got {gs.size} for {lats.size}")
+        from gyroreq.terms import TERM_IDS
+
+        rows = [sensitivities(op.with_(latitude=float(phi), gravity=float(g)), options)
+                for phi, g in zip(lats, gs, strict=True)]
+        return np.array(rows).reshape(len(rows), len(TERM_IDS))
     from gyroreq.model import strict
 
-    return strict.sensitivities_over_latitude(op, options, latitudes)
-
-
-def _one_by_one(op: OperatingPoint, options: ModelOptions, attribute: str,
-                values: Sequence[float] | np.ndarray) -> np.ndarray:
-    from gyroreq.terms import TERM_IDS
-
-    rows = [sensitivities(op.with_(**{attribute: float(v)}), options) for v in values]
-    return np.array(rows).reshape(len(rows), len(TERM_IDS))
+    return strict.sensitivities_over_latitude(op, options, latitudes, gravities)
 
 
 @lru_cache(maxsize=4096)

@@ -315,36 +315,41 @@ def _with_procedure(lin: Linearization, op: OperatingPoint, pitch: np.ndarray,
 def _linearize_stack(ops: Sequence[OperatingPoint], arrays: Sequence[CaseArrays],
                      algorithm: Algorithm) -> Linearization:
     """One linearisation of the cases ``arrays[j]`` at ``ops[j]`` each, stacked in that order:
-    operating points that differ in their latitude only (the truths and W, V per case); each
-    case's figures are those of :func:`_linearize_arrays` at its own operating point."""
+    operating points that differ in their latitude and gravity only (the truths and W, V, g
+    per case); each case's figures are those of :func:`_linearize_arrays` at its own
+    operating point."""
     op = ops[0]
     truths = [alignment.true_measurements(o.latitude, a.heading, a.pitch, a.roll, o.gravity,
                                           o.earth_rate) for o, a in zip(ops, arrays, strict=True)]
     counts = [len(a.heading) for a in arrays]
-    earth = (np.repeat([o.horizontal_earth_rate for o in ops], counts),
-             np.repeat([o.vertical_earth_rate for o in ops], counts))
+    per_case = (np.repeat([o.horizontal_earth_rate for o in ops], counts),
+                np.repeat([o.vertical_earth_rate for o in ops], counts),
+                np.repeat([o.gravity for o in ops], counts))
     stacked = CaseArrays.concatenate(arrays)
     lin = _linearize_case_frame(op, stacked.heading, stacked.pitch, stacked.roll,
                                 np.concatenate([t[0] for t in truths]),
                                 np.concatenate([t[1] for t in truths]), stacked.use_asin,
-                                algorithm, earth)
+                                algorithm, per_case)
     return _with_procedure(lin, op, stacked.pitch, stacked.roll)
 
 
 def _linearize_case_frame(op: OperatingPoint, heading: np.ndarray, p: np.ndarray, r: np.ndarray,
                           rate: np.ndarray, force: np.ndarray, use_asin: np.ndarray,
-                          algorithm: Algorithm, earth: tuple[np.ndarray, np.ndarray] | None = None,
+                          algorithm: Algorithm,
+                          per_case: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
                           ) -> Linearization:
-    """The gradients with respect to the case-frame (demodulated) mean outputs; ``earth``: the
-    horizontal and vertical Earth rates W, V of each case (default: ``op``'s, at every case)."""
+    """The gradients with respect to the case-frame (demodulated) mean outputs; ``per_case``:
+    the horizontal and vertical Earth rates W, V and the gravity g of each case (default:
+    ``op``'s, at every case)."""
     if indexed_full(op):
         return _linearize_single_axis_indexed(op, rate, force)
     w_h: float | np.ndarray
     v: float | np.ndarray
-    w_h, v = (op.horizontal_earth_rate, op.vertical_earth_rate) if earth is None else earth
+    g: float | np.ndarray
+    w_h, v, g = ((op.horizontal_earth_rate, op.vertical_earth_rate, op.gravity)
+                 if per_case is None else per_case)
     if op.configuration == "single-axis":
-        return _linearize_single_axis(op, heading, p, r, rate, force, w_h, v)
-    g = op.gravity
+        return _linearize_single_axis(heading, p, r, rate, force, w_h, v, g)
     zero = np.zeros_like(p)
     leveling, d_leveling_d_pitch, d_leveling_d_roll = _tilt_matrices(p, r)
     if algorithm == "atan2":
@@ -425,10 +430,9 @@ def _three_axis_gradients(op: OperatingPoint, d_azimuth: np.ndarray, leveling: n
     return gyro_gradient, (tilt[0], tilt[1]), np.stack(dwells)
 
 
-def _linearize_single_axis(op: OperatingPoint, heading: np.ndarray, pitch: np.ndarray,
-                           roll: np.ndarray, rate: np.ndarray, force: np.ndarray,
-                           w_h: float | np.ndarray, v: float | np.ndarray) -> Linearization:
-    g = op.gravity
+def _linearize_single_axis(heading: np.ndarray, pitch: np.ndarray, roll: np.ndarray,
+                           rate: np.ndarray, force: np.ndarray, w_h: float | np.ndarray,
+                           v: float | np.ndarray, g: float | np.ndarray) -> Linearization:
     sin_e = -force[:, Y] / g
     cos_e = np.sqrt(1.0 - sin_e**2)
     azimuth = alignment.sensing_axis_azimuth(heading, pitch, roll)
@@ -1023,27 +1027,38 @@ def _worst_over_time(op: OperatingPoint, options: ModelOptions,
 
 
 def sensitivities_over_latitude(op: OperatingPoint, options: ModelOptions,
-                                latitudes: Sequence[float] | np.ndarray) -> np.ndarray:
+                                latitudes: Sequence[float] | np.ndarray,
+                                gravities: Sequence[float] | np.ndarray | None = None,
+                                ) -> np.ndarray:
     """s_i at each latitude φ (rad) of ``latitudes``: (len(latitudes), terms), TERMS order.
 
-    Row j equals :func:`sensitivities` at ``op.with_(latitude=latitudes[j])`` to ~1e-15.
-    The coarse heading grid (every latitude's same cases) is linearised three times
-    (:func:`latitude_basis`); the refinements around each latitude's maxima are linearised
-    for all latitudes at once (:func:`_linearize_stack`), as :func:`evaluation` refines for
-    one latitude. One gyro indexed to three or more directions (a linearisation by central
-    differences of a nonlinear estimator, not exactly of that form) and fewer than four
-    latitudes are evaluated one by one.
+    Row j equals :func:`sensitivities` at ``op.with_(latitude=latitudes[j])`` to ~1e-15, or
+    with ``gravities`` (m/s², one per latitude) at ``op.with_(latitude=latitudes[j],
+    gravity=gravities[j])``. The coarse heading grid (every latitude's same cases) is
+    linearised three times (:func:`latitude_basis`), and once more at twice the gravity when
+    it varies (:func:`gravity_degrees`); the refinements around each latitude's maxima are
+    linearised for all latitudes at once (:func:`_linearize_stack`), as :func:`evaluation`
+    refines for one latitude. One gyro indexed to three or more directions (a linearisation
+    by central differences of a nonlinear estimator, not exactly of that form) and fewer than
+    four latitudes are evaluated one by one.
     """
     lats = np.asarray(latitudes, dtype=float).reshape(-1)
-    ops = [op.with_(latitude=float(phi)) for phi in lats]
+    gs = (np.full(len(lats), op.gravity) if gravities is None
+          else np.asarray(gravities, dtype=float).reshape(-1))
+    if len(gs) != len(lats):
+        raise ValueError(f"expected one gravity per latitude, got {len(gs)} for {len(lats)}")
+    ops = [op.with_(latitude=float(phi), gravity=float(g)) for phi, g in zip(lats, gs, strict=True)]
     if indexed_full(op) or len(ops) < 4:
-        return np.array([sensitivities(o, options) for o in ops]).reshape(len(ops), len(TERM_IDS))
+        return _one_by_one(ops, options)
     algorithm = estimator(op, options)
+    degrees = gravity_degrees(op, options, algorithm) if np.any(gs != op.gravity) else {}
+    if degrees is None:
+        return _one_by_one(ops, options)
     times = np.array([op.alignment_time])
     basis = latitude_basis(op, options, algorithm)
     factors: dict[str, np.ndarray] = {}
-    coarse = [_part_sensitivities(_spatial_at(basis, o), o, options, times, factors)[0]
-              for o in ops]                                                        # (terms, c)
+    coarse = [_part_sensitivities(_spatial_at(basis, o, degrees, op.gravity), o, options, times,
+                                  factors)[0] for o in ops]                        # (terms, c)
     if not heading_grid(op, algorithm):
         return np.array([s.max(axis=1) for s in coarse])
     headings = _linearized(_timeless(op), algorithm, None).headings
@@ -1056,6 +1071,39 @@ def sensitivities_over_latitude(op: OperatingPoint, options: ModelOptions,
                                  HEADING_REFINE_STEP)
     return np.array([np.maximum(np.maximum(s.max(axis=1), m.max(axis=1)), f.max(axis=1))
                      for s, (_, m), (_, f) in zip(coarse, mids, fines, strict=True)])
+
+
+def _one_by_one(ops: Sequence[OperatingPoint], options: ModelOptions) -> np.ndarray:
+    """:func:`sensitivities` at each operating point: (len(ops), terms)."""
+    return np.array([sensitivities(o, options) for o in ops]).reshape(len(ops), len(TERM_IDS))
+
+
+def gravity_degrees(op: OperatingPoint, options: ModelOptions,
+                    algorithm: Algorithm) -> dict[str, int] | None:
+    """Per term the degree d ∈ {−1, 0, 1} with :func:`dwell_coefficients` ∝ g^d on the cases of
+    :func:`cases`, or None when some term's are not of that form (to 1e-12 of the largest).
+
+    The gyro gradient does not depend on g and the accelerometer gradient is ∝ 1/g (the
+    levelling gradients: 1/(g cos θ) for arcsin-arccos, f/|f|² for atan2, 1/(g cos e) for one
+    gyro); the specific force is ∝ g, the rate is not; a perturbation row is a constant, a
+    rate or a force, the same kind for every row of a term ("Error terms"), so a term's
+    coefficients scale as g⁰ (rates, or forces through the accelerometer gradient), g¹ (the
+    g-dependent gyro bias) or g⁻¹ (constant accelerometer rows). Read from the coefficients at
+    φ = 45° with the operating point's g and with 2·g.
+    """
+    timeless = _timeless(op).with_(latitude=math.pi / 4)
+    ops = (timeless, timeless.with_(gravity=2.0 * op.gravity))
+    lins = [_linearized(o, algorithm, None).lin for o in ops]
+    out = {}
+    for tid in TERM_IDS:
+        one, two = (dwell_coefficients(lin, o, options, tid) for lin, o in zip(lins, ops, strict=True))
+        tolerance = 1e-12 * float(np.abs(one).max(initial=0.0))
+        degree = next((d for d in (0, -1, 1)
+                       if np.all(np.abs(two - 2.0**d * one) <= tolerance)), None)
+        if degree is None:
+            return None
+        out[tid] = degree
+    return out
 
 
 def latitude_basis(op: OperatingPoint, options: ModelOptions,
@@ -1086,13 +1134,20 @@ def latitude_basis(op: OperatingPoint, options: ModelOptions,
 
 
 def _spatial_at(basis: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]],
-                op: OperatingPoint) -> SpatialOf:
-    """The dwell coefficients A/W + B + C·V/W at ``op``'s latitude (:func:`latitude_basis`)."""
+                op: OperatingPoint, degrees: dict[str, int] | None = None,
+                gravity: float | None = None) -> SpatialOf:
+    """The dwell coefficients A/W + B + C·V/W at ``op``'s latitude (:func:`latitude_basis`),
+    times (g/``gravity``)^d at ``op``'s g with the term's ``degrees`` (:func:`gravity_degrees`;
+    none: the basis's gravity)."""
     w, v = op.horizontal_earth_rate, op.vertical_earth_rate
 
     def spatial(term_id: str) -> np.ndarray:
         a, b, c = basis[term_id]
-        return a / w + b + c * (v / w)
+        out = a / w + b + c * (v / w)
+        degree = (degrees or {}).get(term_id, 0)
+        if degree and gravity is not None and op.gravity != gravity:
+            out = out * (op.gravity / gravity) ** degree
+        return out
 
     return spatial
 

@@ -110,11 +110,14 @@ def display_unit(spec: Spec, section: AllocationSpec, term_id: str) -> str:
 
 def compute_allocation(spec: Spec, section: AllocationSpec | None = None,
                        method: str = "auto",
-                       scales: Sequence[float] | None = None) -> InverseResult:
+                       scales: Sequence[float] | None = None,
+                       sens: np.ndarray | None = None) -> InverseResult:
     """Balanced tolerances for ``spec``'s requirement (docs/model.md, "The inverse problem").
 
     ``scales`` (one per scenario): scenario k must meet the target divided by scales[k] (a
-    latitude-dependent requirement; :mod:`gyroreq.solve.latitude_range`).
+    latitude-dependent requirement; :mod:`gyroreq.solve.latitude_range`). ``sens``: the
+    scenarios' sensitivities (K×n, TERMS order) when the caller has them (default:
+    :func:`scenario_sensitivities`).
 
     Raises :class:`~gyroreq.errors.InfeasibleError` (exit 3) with a one-line message
     naming the terms whose floors and fixed values use up the budget, their shares
@@ -124,7 +127,11 @@ def compute_allocation(spec: Spec, section: AllocationSpec | None = None,
     if req is None:
         raise ValueError("a spec without a requirement has no inverse problem")
     section = section or parse_allocation(spec)
-    sens = scenario_sensitivities(spec, section)
+    if sens is None:
+        sens = scenario_sensitivities(spec, section)
+    elif np.shape(sens) != (len(section.scenarios), len(TERM_IDS)):
+        raise ValueError(f"expected sensitivities of shape ({len(section.scenarios)}, "
+                         f"{len(TERM_IDS)}), got {np.shape(sens)}")
     if scales is not None:  # scenario k's requirement is the base one / scale_k
         sens = sens * np.asarray(scales, dtype=float)[:, None]
     problem = build_problem(spec, section, sens)

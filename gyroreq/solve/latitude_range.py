@@ -18,16 +18,18 @@ total/requirement for the spec's sensors, else the allocation's binding one.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from gyroreq.inputs.allocation_spec import Scenario, parse_allocation
 from gyroreq.inputs.spec import Spec
-from gyroreq.model import sensitivities
+from gyroreq.model import sensitivities_over_latitude
 from gyroreq.model.combination import combine_rss, combine_sum, contributions
 from gyroreq.model.earth import normal_gravity
-from gyroreq.solve.inverse import InverseResult, compute_allocation
+from gyroreq.solve.inverse import InverseResult, compute_allocation, scenario_sensitivities
+from gyroreq.terms import TERM_IDS
 
 GRID_STEP = math.radians(1.0)
 """The allocation's latitude grid."""
@@ -74,19 +76,33 @@ def _range(spec: Spec) -> tuple[float, float]:
     return spec.op.latitude, spec.op.latitude
 
 
+def _key(latitude: float) -> float:
+    """The latitude a sensitivity is evaluated and memoised at (grids that meet give the same
+    latitude up to rounding)."""
+    return round(float(latitude), 12)
+
+
 class _Sensitivities:
-    """s_i(φ) of the spec at each latitude asked, each computed once."""
+    """s_i(φ) of the spec at each latitude asked (at :func:`_key`), each computed once: the
+    latitudes asked together not yet known in one batch
+    (:func:`gyroreq.model.sensitivities_over_latitude`, each with its own gravity)."""
 
     def __init__(self, spec: Spec) -> None:
         self.spec = spec
         self.cache: dict[float, np.ndarray] = {}
 
+    def at(self, latitudes: Sequence[float] | np.ndarray) -> np.ndarray:
+        """(len(latitudes), terms): the sensitivities at each latitude (rad)."""
+        keys = [_key(p) for p in latitudes]
+        missing = sorted({k for k in keys if k not in self.cache})
+        if missing:
+            gravities = [spec_at(self.spec, k).op.gravity for k in missing]
+            rows = sensitivities_over_latitude(self.spec.op, self.spec.options, missing, gravities)
+            self.cache.update(zip(missing, rows, strict=True))
+        return np.array([self.cache[k] for k in keys]).reshape(len(keys), len(TERM_IDS))
+
     def __call__(self, latitude: float) -> np.ndarray:
-        key = round(float(latitude), 12)
-        if key not in self.cache:
-            at = spec_at(self.spec, key)
-            self.cache[key] = sensitivities(at.op, at.options)
-        return self.cache[key]
+        return self.at([latitude])[0]
 
 
 def ratios(spec: Spec, values_si: np.ndarray, latitudes: np.ndarray,
@@ -96,8 +112,8 @@ def ratios(spec: Spec, values_si: np.ndarray, latitudes: np.ndarray,
     assert req is not None
     sens = sens or _Sensitivities(spec)
     combine = combine_rss if req.combine == "rss" else combine_sum
-    return np.array([float(combine(contributions(sens(float(p)), values_si)))
-                     / req.at_latitude(float(p)) for p in latitudes])
+    totals = np.asarray(combine(contributions(sens.at(latitudes), values_si), axis=1))
+    return totals / np.array([req.at_latitude(float(p)) for p in latitudes])
 
 
 def _check_grid(low: float, high: float, coarse: np.ndarray, r: np.ndarray) -> np.ndarray:
@@ -121,17 +137,20 @@ def binding_latitude(spec: Spec, sens: _Sensitivities | None = None) -> float:
     return float(fine[int(np.argmax(ratios(spec, values, fine, sens)))])
 
 
-def _solve(spec: Spec, base: float, latitudes: list[float]) -> InverseResult:
+def _solve(spec: Spec, base: float, latitudes: list[float], sens: _Sensitivities) -> InverseResult:
+    """The allocation at ``base`` (the spec's scenarios there) with one more scenario at each
+    other latitude of ``latitudes`` (at :func:`_key`, its sensitivities from ``sens``)."""
     at = spec_at(spec, base)
     assert at.requirement is not None and spec.requirement is not None
     section = parse_allocation(at)
-    extra = [Scenario(f"φ = {math.degrees(p):.4g}°", spec_at(spec, p).op)
-             for p in latitudes if not math.isclose(p, base, abs_tol=1e-12)]
+    others = [_key(p) for p in latitudes if not math.isclose(p, base, abs_tol=1e-12)]
+    extra = [Scenario(f"φ = {math.degrees(p):.4g}°", spec_at(spec, p).op) for p in others]
     target = at.requirement.azimuth
     scales = [1.0] * len(section.scenarios) + [
         target / spec.requirement.at_latitude(s.op.latitude) for s in extra]
+    rows = np.concatenate([scenario_sensitivities(at, section), sens.at(others)])
     section = replace(section, scenarios=(*section.scenarios, *extra))
-    return compute_allocation(at, section, scales=scales)
+    return compute_allocation(at, section, scales=scales, sens=rows)
 
 
 def allocate_over_range(spec: Spec) -> RangeAllocation:
@@ -144,7 +163,7 @@ def allocate_over_range(spec: Spec) -> RangeAllocation:
     rounds = 0
     while True:
         rounds += 1
-        inverse = _solve(spec, base, latitudes)
+        inverse = _solve(spec, base, latitudes, sens)
         x = np.nan_to_num(inverse.tolerances_si(), nan=0.0, posinf=0.0)
         r_coarse = ratios(spec, x, coarse, sens)
         check = _check_grid(low, high, coarse, r_coarse)
@@ -156,6 +175,6 @@ def allocate_over_range(spec: Spec) -> RangeAllocation:
     binding = float(check[worst])
     if not spec.sensors and not math.isclose(binding, base, abs_tol=1e-12):
         base = binding  # show the allocation where it binds
-        inverse = _solve(spec, base, latitudes)
+        inverse = _solve(spec, base, latitudes, sens)
     return RangeAllocation(inverse=inverse, spec=spec_at(spec, base), latitudes=tuple(latitudes),
                            binding_latitude=binding, worst_ratio=float(r[worst]), rounds=rounds)
