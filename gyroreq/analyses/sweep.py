@@ -2,9 +2,11 @@
 
 A use case over the model (like :mod:`gyroreq.analyses.curves`): at each grid point the
 sensitivities are re-evaluated with one field changed and multiplied by the spec's
-sensor values; each point gets the verdict of the spec's requirement. The points are
-independent units of work (:func:`sweep_point`), handed to an executor
-(:mod:`gyroreq.analyses.executor`: here, or a Dask cluster) with the same result.
+sensor values; each point gets the verdict of the spec's requirement. Runs of consecutive
+points are independent units of work (:func:`sweep_points`), handed to an executor
+(:mod:`gyroreq.analyses.executor`: here, or a Dask cluster) with the same result. Over the
+alignment time or the latitude a run of up to :data:`BATCH` points is one batched evaluation
+(:func:`gyroreq.analyses.curves.errors_over`); over the other fields each point is its own.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from gyroreq.analyses.curves import GridPointError, errors_along
+from gyroreq.analyses.curves import BATCHES, GridPointError, errors_along, errors_over
 from gyroreq.analyses.executor import Executor, LocalExecutor
 from gyroreq.errors import InputError
 from gyroreq.inputs.schema import QUANTITY_FIELDS, SWEEPABLE_FIELDS
@@ -80,28 +82,41 @@ def grid(start: float, stop: float, steps: int, log: bool) -> np.ndarray:
     return np.linspace(start, stop, steps)
 
 
+BATCH = 64
+"""Grid points of a batched field (:data:`~gyroreq.analyses.curves.BATCHES`) in one unit of work."""
+
+
 @dataclass(frozen=True)
-class SweepPoint:
-    """One unit of a sweep's work: the model at ``op`` with ``attribute`` = ``value`` (SI)."""
+class SweepPoints:
+    """One unit of a sweep's work: the model at ``op`` with ``attribute`` = each of ``values`` (SI)."""
 
     op: OperatingPoint
     options: ModelOptions
     values_si: np.ndarray
     attribute: str
-    value: float
+    values: tuple[float, ...]
 
 
-def sweep_point(point: SweepPoint) -> np.ndarray | str:
-    """ΔA_i (rad) of every term at one grid value, or why the model cannot be evaluated there.
+def sweep_points(points: SweepPoints) -> np.ndarray | tuple[float, str]:
+    """ΔA_i (rad): one row per grid value, one column per term; or the first value the model
+    cannot be evaluated at and why.
 
-    The reason is returned, not raised, so that the caller reports the first failing value in
-    grid order whatever ran the points.
+    A batched field is evaluated in one batch, the others point by point (the same values,
+    to ~1e-15); when a batch fails, its points are taken one by one to find the first that
+    does. The reason is returned, not raised, so that the caller reports the first failing
+    value in grid order whatever ran the points.
     """
+    grid = np.array(points.values, dtype=float)
     try:
-        return errors_along(point.op, point.options, point.values_si, point.attribute,
-                            np.array([point.value]))[0]
+        if points.attribute in BATCHES:
+            try:
+                return errors_over(points.op, points.options, points.values_si, points.attribute,
+                                   grid)
+            except GridPointError:
+                pass  # which point: one by one
+        return errors_along(points.op, points.options, points.values_si, points.attribute, grid)
     except GridPointError as err:
-        return str(err.cause)
+        return err.value, str(err.cause)
 
 
 def run_sweep(spec: Spec, field: str, start_si: float, stop_si: float, steps: int,
@@ -117,15 +132,19 @@ def run_sweep(spec: Spec, field: str, start_si: float, stop_si: float, steps: in
     for value in values:
         _check_domain(field, float(value))
     values_si = spec.values_si()
-    points = [SweepPoint(spec.op, spec.options, values_si, attribute, float(v)) for v in values]
+    size = BATCH if attribute in BATCHES else 1
+    work = [SweepPoints(spec.op, spec.options, values_si, attribute,
+                        tuple(float(v) for v in values[start:start + size]))
+            for start in range(0, len(values), size)]
     rows = []
-    for point, row in zip(points, (executor or LocalExecutor()).map(sweep_point, points), strict=True):
-        if isinstance(row, str):
-            shown = from_si(point.value, dimension, unit)
-            raise InputError(f"at {shown:g} {unit}: {row}", file=spec.file, field="--from/--to")
-        rows.append(row)
+    for result in (executor or LocalExecutor()).map(sweep_points, work):
+        if isinstance(result, tuple):
+            shown = from_si(result[0], dimension, unit)
+            raise InputError(f"at {shown:g} {unit}: {result[1]}", file=spec.file,
+                             field="--from/--to")
+        rows.append(result)
     shown_grid = np.array([from_si(float(v), dimension, unit) for v in values])
-    return Sweep(spec, field, unit, shown_grid, np.array(rows))
+    return Sweep(spec, field, unit, shown_grid, np.concatenate(rows))
 
 
 def _check_domain(field: str, value: float) -> None:
