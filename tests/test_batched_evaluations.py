@@ -58,6 +58,8 @@ READINESS_CASES = {
         NORTH_FINDER, (TRIAD, "alignment.table=levelled",
                        "sensors.gyro.rate_random_walk=0.0003 deg/h/sqrt(h)")),
     "one gyro, 2 positions, RRW": (NORTH_FINDER, ("sensors.gyro.rate_random_walk=0.003 deg/h/sqrt(h)",)),
+    "one gyro, 2 positions, a larger RRW: a least inside the range, no T": (
+        NORTH_FINDER, ("sensors.gyro.rate_random_walk=0.1 deg/h/sqrt(h)",)),
     # one position
     "paper form, one position: no T": (CYCLONE4, ()),
     "paper form, one position, 60'": (CYCLONE4, ("requirement.azimuth=60 arcmin",)),
@@ -108,16 +110,19 @@ def test_readiness_equals_the_point_by_point_search(name):
     assert rel(batched.limit, reference.limit) <= 1e-12
     assert [t for t, _ in batched.curve] == pytest.approx([t for t, _ in reference.curve], rel=1e-9)
     assert [v for _, v in batched.curve] == pytest.approx([v for _, v in reference.curve], rel=1e-9)
-    # The floor is read at the T of the least; where the total is flat that T is anywhere on
-    # the flat part (either search), and only the terms that do not average out make it.
+    # The floor is read at the T of the least. At a least inside the range ΔA is flat to ε
+    # (rounding) over |Δ log T| ~ √ε ≈ 1.5e-8, where each search may stop, and each term
+    # scales as T^p, |p| ≤ 1: the terms there agree to a few 1e-8 (1.6e-9 measured, a rate
+    # random walk against the angle random walk); where the total is flat, exactly.
     assert [tid for tid, _ in batched.floor] == [tid for tid, _ in reference.floor]
     for (_, a), (_, b) in zip(batched.floor, reference.floor, strict=True):
-        assert rel(a, b) <= 1e-6
+        assert rel(a, b) <= 1e-7
 
 
 def test_readiness_search_is_a_few_batches():
     # The point-by-point search evaluates the model at ~90 alignment times, one call each.
     spec = load_spec(NORTH_FINDER, overrides=[TRIAD, "alignment.vertical_rate=known"])
+    bench.clear_memos()  # the other tests evaluated these times
     with counted(strict, "_worst_over_time") as calls:
         ready = solve_readiness(spec)
     assert ready.feasible
@@ -255,6 +260,7 @@ def test_latitude_range_evaluates_in_batches(tmp_path):
     # One latitude at a time, 40–60° takes ~90 model calls (the grid, the finer check, the
     # allocation's scenarios); batched, the spec's own operating point alone is evaluated alone.
     spec = range_spec(tmp_path, ["40 deg", "60 deg"])
+    bench.clear_memos()
     with counted(strict, "_worst_over_time") as single, \
             counted(strict, "sensitivities_over_latitude") as batches:
         latitude_range.allocate_over_range(spec)
@@ -288,6 +294,7 @@ def test_sweep_equals_one_point_at_a_time(name):
 
 def test_sweep_over_the_time_is_one_batch_per_64_points():
     spec = load_spec(NORTH_FINDER, overrides=[TRIAD])
+    bench.clear_memos()
     with counted(strict, "_worst_over_time") as calls:
         sweep_module.run_sweep(spec, "alignment.time", 600.0, 18000.0, 70)
     assert calls == [64, 6]
