@@ -229,8 +229,9 @@ SEARCH_GRID = 17
 ~15 in T apart over [T_MIN, T_MAX])."""
 LEAST_WIDTH = 1e-8
 """Width in log T of the bracket of the least total at which its search stops. Each term
-scales as T^p with |p| ≤ 1, so |d²ΔA/d(log T)²| ≤ 2·ΔA (RSS; ΔA for a sum), and the least
-found is within 2·(LEAST_WIDTH)²/2 = 1e-16 of the least (relative): to rounding."""
+scales as T^p with |p| ≤ 1 (with turns, as a power of the dwell (T − n_t·τ_i)/P: the same
+where T ≫ n_t·τ_i), so |d²ΔA/d(log T)²| ≤ 2·ΔA (RSS; ΔA for a sum), and the least found is
+within 2·(LEAST_WIDTH)²/2 = 1e-16 of the least (relative): to rounding."""
 LEAST_RTOL = 4e-15
 """The least total is taken as found when the evaluations bound it to this fraction of its
 square (:func:`_least_known`): a few units of rounding."""
@@ -315,9 +316,10 @@ def _least_known(times: np.ndarray, values: np.ndarray) -> bool:
     :data:`LEAST_RTOL` of its square F = ΔA².
 
     F is convex in x = log T where each term is a power of T (a sum of e^(2p·x) for an RSS;
-    the square of a sum of e^(p·x)), so on [x_a, x_b] it lies above the line through
-    (x_b, F_b) and (x_c, F_c), and on [x_b, x_c] above the line through (x_a, F_a) and
-    (x_b, F_b): the least of F on [x_a, x_c] is at least F_b − δ, δ the larger of
+    the square of a sum of e^(p·x); with turns, powers of the dwell, where T ≫ n_t·τ_i), so
+    on [x_a, x_b] it lies above the line through (x_b, F_b) and (x_c, F_c), and on
+    [x_b, x_c] above the line through (x_a, F_a) and (x_b, F_b): the least of F on
+    [x_a, x_c] is at least F_b − δ, δ the larger of
     (F_c − F_b)·(x_b − x_a)/(x_c − x_b) and (F_a − F_b)·(x_c − x_b)/(x_b − x_a). This
     ends the search where the total is flat to rounding (the noise terms averaged out and
     no rate random walk), which a width in log T would not. An end of the range (no
