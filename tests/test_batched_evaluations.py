@@ -311,3 +311,16 @@ def test_a_sweep_that_cannot_be_evaluated_names_its_first_point():
             sweep_module.run_sweep(spec, "alignment.time", 60.0, 600.0, 5)
         messages.append(str(err.value))
     assert messages[0] == messages[1] and "at 60 s" in messages[0]
+
+
+def test_a_time_sweep_below_the_turns_is_one_line_and_exit_2(tmp_path, capsys):
+    # One turn of 10 s: 5 s leaves no dwell (it used to end in a traceback from the time laws).
+    from gyroreq.cli import main
+
+    out = tmp_path / "sweep.json"
+    code = main(["sweep", str(NORTH_FINDER), "--over", "alignment.time", "--from", "5 s",
+                 "--to", "100 s", "--steps", "3", "-o", str(out)])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and not out.exists()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+    assert "--from/--to" in err and "1 turn(s) of 10 s" in err and "got 5 s" in err

@@ -130,7 +130,7 @@ def run_sweep(spec: Spec, field: str, start_si: float, stop_si: float, steps: in
     attribute, dimension, unit = SWEEPABLE[field]
     values = grid(start_si, stop_si, steps, log)
     for value in values:
-        _check_domain(field, float(value))
+        _check_domain(field, float(value), spec.op)
     values_si = spec.values_si()
     size = BATCH if attribute in BATCHES else 1
     work = [SweepPoints(spec.op, spec.options, values_si, attribute,
@@ -147,12 +147,17 @@ def run_sweep(spec: Spec, field: str, start_si: float, stop_si: float, steps: in
     return Sweep(spec, field, unit, shown_grid, np.concatenate(rows))
 
 
-def _check_domain(field: str, value: float) -> None:
+def _check_domain(field: str, value: float, op: OperatingPoint) -> None:
     if field == "site.latitude" and abs(value) >= math.pi / 2:
         raise InputError("|latitude| must stay below 90 deg (gyrocompassing is impossible at a pole)",
                          field="--from/--to")
     if field == "alignment.time" and value <= 0:
         raise InputError("the alignment time must stay positive", field="--from/--to")
+    turning = op.procedure.turns * op.procedure.index_time
+    if field == "alignment.time" and op.procedure.indexed and value <= turning:
+        raise InputError(f"the alignment time must stay above the {op.procedure.turns} turn(s) of "
+                         f"{op.procedure.index_time:g} s ({turning:g} s), which leave no dwell "
+                         f"before it, got {value:g} s", field="--from/--to")
     if field == "alignment.max_tilt" and not 0 <= value < math.pi / 2:
         raise InputError("the tilt bound must stay from 0 deg up to (not including) 90 deg",
                          field="--from/--to")
