@@ -122,6 +122,9 @@ def test_each_term_is_distributed_as_the_term_simulated_alone(scenario):
         old = monte_carlo(op, LEVELS.only(tid), RUNS, 2, rate, options=options)  # independent runs
         floor = 1e-9 * max(float(np.max(expected)), 1e-30)  # a term that cancels: rounding only
         s_new, s_old = np.std(new, ddof=1), np.std(old, ddof=1)
+        if s_new == s_old == 0.0:   # the term cancels in both (a bias the turns remove)
+            assert float(np.max(np.abs(new))) == float(np.max(np.abs(old))) == 0.0, tid
+            continue
         error = math.hypot(sigma_standard_error(new), sigma_standard_error(old))
         assert abs(s_new - s_old) <= K_SIGMA * error + floor, (
             f"{name} {tid}: σ {s_new:.4g} (one pass) vs {s_old:.4g} (alone), "

@@ -8,6 +8,7 @@ the latitude all points in one batch (:func:`gyroreq.model.sensitivities_over_ti
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -69,7 +70,8 @@ def errors_along(op: OperatingPoint, options: ModelOptions, values_si: np.ndarra
     return np.array(rows)
 
 
-BATCHES = {"alignment_time": sensitivities_over_time, "latitude": sensitivities_over_latitude}
+BATCHES: dict[str, Callable[[OperatingPoint, ModelOptions, np.ndarray], np.ndarray]] = {
+    "alignment_time": sensitivities_over_time, "latitude": sensitivities_over_latitude}
 """The operating-point attributes evaluated in one batch."""
 
 

@@ -336,14 +336,14 @@ def dwell_outcomes(op: OperatingPoint, algorithm: str, case: strict.Case, output
         full = strict.indexed_full(op)
         d = demodulation(op.procedure, op.configuration)[:, :2, 1]         # (P, 2): u_x, u_y
 
-        def argument(u: np.ndarray, force: np.ndarray) -> np.ndarray:
+        def arccos_argument(u: np.ndarray, force: np.ndarray) -> np.ndarray:
             cos_e = np.sqrt(1.0 - np.minimum(1.0, (force / op.gravity) ** 2))
             with np.errstate(divide="ignore", invalid="ignore"):
                 return np.where(cos_e > 0, u[..., 1] / (w_h * cos_e), np.inf)
 
         u0, u = outputs[:, 1] @ d, values[..., 1] @ d
         force0, force = np.mean(outputs[:, 4]), np.mean(values[..., 4], axis=-1)
-        arg0, arg = argument(u0, force0), argument(u, force)
+        arg0, arg = arccos_argument(u0, force0), arccos_argument(u, force)
         reading = (np.hypot(*(u - u0).T) if full
                    else np.where(np.abs(arg) > 1.0, np.inf, w_h * np.abs(arg - arg0)))
         estimate = alignment.azimuth_single_axis_levelled(u, force, op.gravity, w_h, full,

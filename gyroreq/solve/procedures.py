@@ -95,14 +95,16 @@ def assess_procedures(spec: Spec, names: tuple[str, ...] = DESIGN_CANDIDATES, *,
         variant = spec_with_procedure(spec, named_procedure(name))
         procedure = variant.op.procedure
         why = unavailable_reason(spec, procedure)
-        estimator = {"table": variant.op.table,
-                     "vertical_rate": (variant.op.vertical_rate_source
-                                       if variant.op.configuration == "three-axis" else None)}
+        table = variant.op.table
+        vertical = (variant.op.vertical_rate_source if variant.op.configuration == "three-axis"
+                    else None)
         if why is not None:
-            out.append(ProcedureOption(procedure, unavailable=why, **estimator))
+            out.append(ProcedureOption(procedure, unavailable=why, table=table,
+                                       vertical_rate=vertical))
             continue
         ready = solve_readiness(variant) if readiness and spec.sensors else None
-        mechanism, lifts = None, ()
+        mechanism: str | None = None
+        lifts: tuple[FloorLift, ...] = ()
         if ready is not None and not ready.feasible:
             mechanism = floor_mechanism(variant, ready)
             if procedure.indexed and procedure.angles == spec.op.procedure.angles:
@@ -115,10 +117,11 @@ def assess_procedures(spec: Spec, names: tuple[str, ...] = DESIGN_CANDIDATES, *,
                 alloc = compute_allocation(variant, turned)
             except (InfeasibleError, InputError) as err:
                 out.append(ProcedureOption(procedure, ready, unavailable=str(err),
-                                           mechanism=mechanism, lifts=lifts, **estimator))
+                                           mechanism=mechanism, lifts=lifts, table=table,
+                                           vertical_rate=vertical))
                 continue
         out.append(ProcedureOption(procedure, ready, alloc, mechanism=mechanism, lifts=lifts,
-                                   **estimator))
+                                   table=table, vertical_rate=vertical))
     return out
 
 
