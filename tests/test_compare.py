@@ -347,3 +347,35 @@ def test_unstated_terms_are_filled_with_the_grade_median_and_judged_for_plausibi
         if c.fill_in:
             total = math.sqrt(c.total**2 + sum(v**2 for v in c.fill_in.values()))
             assert c.plausible == (total <= c.target)
+
+
+def test_the_spec_turntable_counts_for_every_candidate(tmp_path, capsys):
+    """A unit's datasheet states gyro and accelerometer terms; the turntable's terms
+    (``sensors.indexing``) are the set-up's: compare counts the spec's for every candidate, as
+    ``report --sensors`` does (the same total to rounding; without them the HG9900 total would
+    be its sensors' alone, 1.61′ against 2.45′ here)."""
+    import json
+
+    from gyroreq.cli import main
+
+    spec = tmp_path / "turntable.yaml"
+    spec.write_text("""gyroreq: 1
+name: turntable
+site: {latitude: 45 deg}
+alignment: {time: 10 min, positions: 2-symmetric, heading: 30 deg, index_time: 10 s}
+requirement: {azimuth: 3 arcmin}
+sensors:
+  gyro: {bias_repeatability: 1 deg/h}
+  indexing: {angle_error: 20 arcsec, repeatability: 0.01 deg/h}
+""", encoding="utf-8")
+    main(["compare", str(spec), "catalogue:honeywell-hg9900", "--format", "json"])
+    candidate = json.loads(capsys.readouterr().out)["candidates"][0]
+    main(["report", str(spec), "--sensors", "catalogue:honeywell-hg9900", "--format", "json"])
+    report = json.loads(capsys.readouterr().out)
+    assert candidate["total_arcmin"] == pytest.approx(report["total"]["rss_arcmin"], rel=1e-12)
+    assert not {"indexing.angle_error", "indexing.repeatability"} & set(candidate["missing_terms"])
+    turntable = {t["id"]: t["azimuth_error_arcmin"] for t in report["terms"]
+                 if t["id"].startswith("indexing.")}
+    assert min(turntable.values()) > 0
+    sensors_only = math.sqrt(report["total"]["rss_arcmin"] ** 2 - sum(v**2 for v in turntable.values()))
+    assert candidate["total_arcmin"] > sensors_only * 1.1

@@ -52,6 +52,10 @@ READINESS_RANGE_S = (1.0, 1.0e7)
 
 # --------------------------------------------------------------------------- candidates
 
+SENSOR_GROUPS: tuple[str, ...] = ("gyro", "accel")
+"""The term groups a unit's datasheets state; the others (the turntable) are the spec's."""
+
+
 @dataclass(frozen=True)
 class Candidate:
     """What is compared: the datasheet supplying the gyro terms and the one supplying the
@@ -590,6 +594,11 @@ def _assess(candidate: Candidate, sens: list[np.ndarray], tolerances: Tolerances
     assert requirement is not None
     values = candidate.values_si(requirement.sigma)
     given = candidate.given_mask()
+    # The turntable is the set-up's, not the unit's: the spec's indexing terms count for
+    # every candidate (a unit's datasheet states gyro and accelerometer terms only).
+    setup = np.array([t.group not in SENSOR_GROUPS for t in TERMS]) & spec.given_mask() & ~given
+    values = np.where(setup, spec.values_si(), values)
+    given = given | setup
     errors = np.array([contributions(s, values) for s in sens])  # scenarios × terms
     rss = tuple(float(combine_rss(e)) for e in errors)
     total_sum = tuple(float(combine_sum(e)) for e in errors)
