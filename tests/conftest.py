@@ -7,6 +7,30 @@ import pytest
 from gyroreq.terms import TERM_IDS
 
 ROOT = Path(__file__).resolve().parents[1]
+
+SLOW_MODULES: dict[str, str] = {
+    "test_latex_complete": "compiles the LaTeX report with pdflatex in every language",
+    "test_latex_unicode": "compiles LaTeX documents with Cyrillic and unusual names",
+    "test_print_browser": "prints HTML pages to PDF in headless Chromium",
+    "test_report_browser": "renders the HTML report in headless Chromium",
+    "test_compare_browser": "renders the comparison in headless Chromium",
+    "test_whatif_browser": "drives the what-if page in headless Chromium",
+    "test_report_ru_screenshot": "screenshots the Russian report in headless Chromium",
+    "test_fuzz_inputs": "hypothesis properties over the parsers and the CLI",
+    "test_fuzz_mutations": "the mutation fuzzer, every command on every mutant",
+    "test_fuzz_allocation": "random allocations re-verified by independent paths",
+    "test_dask": "a dask LocalCluster against local runs",
+    "test_docs_site": "builds the documentation site with mkdocs",
+    "test_locale": "renders every mode in every language and format",
+}
+"""The slow tier (marked ``slow``): what a contributor skips while working,
+``pytest -m "not slow"``; the README's test command (and CI) runs everything."""
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    for item in items:
+        if Path(str(item.fspath)).stem in SLOW_MODULES:
+            item.add_marker(pytest.mark.slow)
 ARCMIN = math.pi / (180 * 60)
 ARCSEC = ARCMIN / 60
 DEG_PER_H = math.pi / 180 / 3600

@@ -1,40 +1,25 @@
-"""Static checks are part of the test command: ruff and mypy report zero findings.
-
-Both run as child processes with the interpreter of the tests, on the configuration in
-pyproject.toml (``[tool.ruff]``, ``[tool.mypy]``), so that CI and a developer's
-``pytest`` see the same findings.
-"""
+"""ruff and mypy run once in .ci/run, beside the README's test command (not inside a test,
+which would pay mypy's cold start on every run). This checks that they are there, on the
+configuration of pyproject.toml (``[tool.ruff]``, ``[tool.mypy]``), after the test command."""
 
 from __future__ import annotations
 
-import subprocess
-import sys
-from pathlib import Path
-
 from conftest import ROOT
 
-
-def _run(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", *args], cwd=ROOT, capture_output=True, text=True,
-                          timeout=600)
+LINT = ".venv/bin/ruff check gyroreq tests benchmarks validation examples docs"
+TYPES = ".venv/bin/mypy"
 
 
-def test_ruff_finds_nothing() -> None:
-    out = _run("ruff", "check", "gyroreq", "tests", "benchmarks", "validation", "examples", "docs")
-    assert out.returncode == 0, out.stdout + out.stderr
+def test_ci_runs_ruff_and_mypy_after_the_tests() -> None:
+    script = (ROOT / ".ci" / "run").read_text(encoding="utf-8")
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    command = next(line.strip() for line in readme.splitlines()
+                   if "pip install -q '.[test]'" in line and "pytest" in line)
+    assert command in script
+    after = script[script.index(command) + len(command):]
+    assert LINT in after and TYPES in after
 
 
-def test_mypy_finds_nothing(tmp_path: Path) -> None:
-    out = _run("mypy", "--cache-dir", str(tmp_path / "mypy-cache"))
-    assert out.returncode == 0, out.stdout + out.stderr
-    assert "Success: no issues found" in out.stdout
-
-
-def test_mypy_would_report_a_finding(tmp_path: Path) -> None:
-    """The check can fail: the same configuration flags a wrongly typed call."""
-    bad = tmp_path / "bad.py"
-    bad.write_text("from gyroreq.model.alignment import wrap_angle\n"
-                   "x: str = wrap_angle(1.0)\n", encoding="utf-8")
-    out = _run("mypy", "--cache-dir", str(tmp_path / "mypy-cache"), str(bad))
-    assert out.returncode == 1
-    assert "bad.py:2: error" in out.stdout
+def test_the_mypy_configuration_checks_the_package() -> None:
+    config = (ROOT / "pyproject.toml").read_text(encoding="utf-8")
+    assert 'files = ["gyroreq"]' in config and "[tool.mypy]" in config
