@@ -35,6 +35,7 @@ import math
 import numpy as np
 import pytest
 from conftest import EVERY_TERM_1SIGMA, ROOT
+from test_table_vertical import ARCMIN, DEG, DEG_H, LAT, G, V, W
 
 from gyroreq import api
 from gyroreq.analyses.simulate import ErrorLevels, RunErrors, monte_carlo, simulate_runs
@@ -42,17 +43,10 @@ from gyroreq.cli import main
 from gyroreq.inputs.spec import load_spec
 from gyroreq.model import alignment as alg
 from gyroreq.model import strict, validity
-from gyroreq.model.operating_point import EARTH_RATE, ModelOptions, OperatingPoint
+from gyroreq.model.operating_point import ModelOptions, OperatingPoint
 from gyroreq.model.procedure import named_procedure
 from gyroreq.terms import TERM_IDS
 
-DEG = math.pi / 180
-DEG_H = DEG / 3600
-ARCMIN = DEG / 60
-LAT = 45 * DEG
-W = EARTH_RATE * math.cos(LAT)
-V = EARTH_RATE * math.sin(LAT)
-G = 9.81
 RSS = ModelOptions(axes="rss", quantization="sigma")
 
 

@@ -30,6 +30,7 @@ import math
 import numpy as np
 import pytest
 from conftest import EVERY_TERM_1SIGMA, ROOT
+from test_positions import SPEC
 
 from gyroreq import api
 from gyroreq.analyses.simulate import ErrorLevels, monte_carlo
@@ -307,15 +308,7 @@ def test_simulated_gyro_bias_cancels_where_the_model_says(table, vertical):
 
 # --------------------------------------------------------------------------- bad input
 
-SPEC = """gyroreq: 1
-name: north finder
-site: {latitude: 45 deg}
-alignment: {time: 10 min, configuration: CONFIG, positions: 2, EXTRA}
-requirement: {azimuth: 3 arcmin}
-sensors:
-  gyro: {bias_repeatability: 1 deg/h, random_walk: 0.01 deg/sqrt(h)}
-MODEL
-"""
+# the bad-input spec of tests/test_positions.py; POSITIONS takes the procedure and the field
 
 
 @pytest.mark.parametrize(("config", "extra", "model", "field"), [
@@ -328,8 +321,8 @@ MODEL
 def test_bad_table_or_vertical_rate_exit_2_with_one_line(tmp_path, capsys, config, extra, model,
                                                          field):
     path = tmp_path / "spec.yaml"
-    path.write_text(SPEC.replace("CONFIG", config).replace("EXTRA", extra).replace("MODEL", model),
-                    encoding="utf-8")
+    path.write_text(SPEC.replace("CONFIG", config).replace("POSITIONS", f"positions: 2, {extra}")
+                    .replace("MODEL", model), encoding="utf-8")
     out = tmp_path / "out.md"
     assert main(["report", str(path), "-o", str(out)]) == 2
     err = capsys.readouterr().err.strip()
@@ -339,9 +332,8 @@ def test_bad_table_or_vertical_rate_exit_2_with_one_line(tmp_path, capsys, confi
 
 def test_known_vertical_rate_is_refused_by_the_paper_form(tmp_path, capsys):
     path = tmp_path / "spec.yaml"
-    path.write_text(SPEC.replace("CONFIG", "three-axis").replace("positions: 2, ", "")
-                    .replace("EXTRA", "vertical_rate: known").replace("MODEL", "model: {form: paper}"),
-                    encoding="utf-8")
+    path.write_text(SPEC.replace("CONFIG", "three-axis").replace("POSITIONS", "vertical_rate: known")
+                    .replace("MODEL", "model: {form: paper}"), encoding="utf-8")
     assert main(["report", str(path), "-o", str(tmp_path / "out.md")]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "alignment.vertical_rate" in err and "form: paper" in err
