@@ -579,22 +579,49 @@ def adev_correlation(m: np.ndarray, tau0: float, c: dict[str, float],
 
 # --------------------------------------------------------------------------- fit
 
+BOOTSTRAP_REPLICAS = 200
+"""Replicas of the parametric bootstrap (the 15.9 % and 84.1 % quantiles of 200 replicas
+put each end of the 68.3 % interval within about 0.1 of its half-width)."""
+
+BOOTSTRAP_SEED = 952
+"""The bootstrap's seed: the same log gives the same intervals."""
+
+N_MODEL_ALLOWANCE = 1.0
+"""N's model-error allowance, as a multiple of ρ = (2 ln 2/π)·B²·τ_min/N², the flicker
+floor's share of σ² at the shortest fitted τ relative to the white term's. What the flicker
+does above the fit's band is not in the model, yet it sets σ² at the first octaves: the fit
+of the exact Allan variance of white plus flicker noise with the same N and B, the flicker
+made three ways (spectral synthesis up to the Nyquist frequency, and sums of first-order
+Gauss-Markov processes from correlation times 0.3 τ0 and 3 τ0), gave N off by +0.09 ρ,
++0.33 ρ and −0.87 ρ for ρ from 0.001 to 0.3 (docs/model.md, "Allan fit")."""
+
+
 @dataclass(frozen=True)
 class Coefficient:
-    """One fitted coefficient (SI): value √ĉ, SD of ĉ, and its χ² interval."""
+    """One fitted coefficient (SI): value √ĉ, the covariance SD of ĉ, its bootstrap interval."""
 
     name: str
     value: float
     variance: float
     variance_sd: float
+    """SD of ĉ from the fit's covariance: the significance test and the upper limit."""
     edf: float
-    """ν = 2(ĉ/SD)²: the coefficient's equivalent degrees of freedom (inf when exact)."""
+    """The bootstrap's equivalent degrees of freedom of ĉ, 2·mean(ĉ*)²/var(ĉ*) (inf: exact)."""
     low: float
     high: float
+    """The 68.3 % interval (model-error allowance included); for a coefficient that is
+    not present (fitted as 0, or Q not significant), ``low`` is 0 and ``high`` the upper
+    limit √(ĉ + 2 SD)."""
     fitted: bool = True
     """False: not in the final fit (Q not significant); ``high`` is then an upper limit."""
     scale: float = 1.0
     """The overbound factor applied to value, low and high."""
+    allowance: float = 0.0
+    """The relative model-error allowance in the interval (N only; 0 for the others)."""
+    replicas: int = 0
+    """The bootstrap replicas behind the interval (0: none, the coefficient is 0)."""
+    sampling: tuple[float, float] | None = None
+    """The bootstrap's 68.3 % interval alone (no allowance), unscaled; None without one."""
 
     @property
     def present(self) -> bool:
@@ -606,24 +633,120 @@ class Coefficient:
         return self.present and self.variance > Q_SIGNIFICANCE * self.variance_sd
 
     def interval(self, ci: float = ONE_SIGMA) -> tuple[float, float]:
-        """The χ² interval at confidence ``ci`` (0.6827: 1σ; 0.9973: 3σ), scaled."""
-        return coefficient_interval(self.value / self.scale, self.edf, ci, self.scale)
+        """The interval at confidence ``ci`` (0.6827: 1σ; 0.9973: 3σ), scaled.
+
+        At 68.3 % it is the bootstrap's; at another confidence each end's distance from the
+        value on a log scale is multiplied by z/1, z = Φ⁻¹((1 + ci)/2): a log-normal
+        extrapolation of the 68.3 % ends (200 replicas cannot give a 99.73 % quantile).
+        The value always lies inside; a coefficient that is not present gives (0, upper limit).
+        """
+        return log_scaled_interval(self.value, self.low, self.high, ci)
 
     def scaled(self, factor: float) -> Coefficient:
         return replace(self, value=self.value * factor, low=self.low * factor,
                        high=self.high * factor, scale=self.scale * factor)
 
 
-def coefficient_interval(value: float, nu: float, ci: float = ONE_SIGMA,
-                         scale: float = 1.0) -> tuple[float, float]:
+def log_scaled_interval(value: float, low: float, high: float,
+                        ci: float = ONE_SIGMA) -> tuple[float, float]:
+    """The 68.3 % interval (low, high) of ``value`` carried to confidence ``ci`` on a log scale.
+
+    low_ci = value·(low/value)^z, high_ci = value·(high/value)^z with z = Φ⁻¹((1 + ci)/2);
+    low = 0 stays 0. For value ≤ 0 the interval is (0, high): an upper limit.
+    """
+    from scipy.stats import norm
+
+    if value <= 0:
+        return 0.0, high
+    z = float(norm.ppf(0.5 + ci / 2.0))
+    lo = value * (low / value) ** z if low > 0 else 0.0
+    hi = value * (high / value) ** z if math.isfinite(high) else math.inf
+    return min(lo, value), max(hi, value)
+
+
+def pivotal_interval(value: float, ratios: np.ndarray, ci: float = ONE_SIGMA) -> tuple[float, float]:
+    """The bootstrap interval of a scale parameter from the replicas' ratios r = θ*/θ̂.
+
+    Pivotal on the ratio (exact when θ̂/θ has a distribution free of θ, as for a χ²
+    variance): (θ̂/r_hi, θ̂/r_lo), with r_lo and r_hi the (1 ∓ ci)/2 quantiles of r. It
+    holds θ̂ whenever r_lo ≤ 1 ≤ r_hi; an end beyond θ̂ (a bootstrap biased that way) is
+    set to θ̂. When at least (1 − ci)/2 of the replicas are 0 (r_lo = 0: zero is within
+    the interval) the interval is (0, θ̂·r_hi), the percentile interval, whose upper end
+    is finite.
+    """
+    tail = (1.0 - ci) / 2.0
+    r_lo, r_hi = (float(q) for q in np.quantile(ratios, [tail, 1.0 - tail]))
     if value <= 0:
         return 0.0, 0.0
-    if not math.isfinite(nu) or nu > 1e9:
-        return value * scale, value * scale
-    at = require_allantools()
-    with np.errstate(divide="ignore", invalid="ignore"):  # ν → 0: an upper end of +inf
-        lo, hi = at.confidence_interval(value, max(nu, 1e-3), ci=ci)
-    return float(lo) * scale, float(hi) * scale
+    if r_lo <= 0:
+        return 0.0, value * max(r_hi, 1.0)
+    return min(value / r_hi, value), max(value / r_lo, value)
+
+
+def with_allowance(value: float, low: float, high: float, allowance: float) -> tuple[float, float]:
+    """(low, high) widened by a relative model-error ``allowance``, in quadrature on a log scale.
+
+    Each end's log distance a = |ln(end/value)| becomes √(a² + ln²(1 + allowance)); an end
+    at 0 stays at 0.
+    """
+    if allowance <= 0 or value <= 0:
+        return low, high
+    extra = math.log1p(allowance) ** 2
+    lo = value * math.exp(-math.sqrt(math.log(value / low) ** 2 + extra)) if low > 0 else 0.0
+    hi = value * math.exp(math.sqrt(math.log(high / value) ** 2 + extra))
+    return lo, hi
+
+
+def n_model_allowance(c: dict[str, float], tau_min: float) -> float:
+    """N's relative model-error allowance: :data:`N_MODEL_ALLOWANCE` × ρ, with
+    ρ = (2 ln 2/π)·B²·τ_min/N² (c holds the squares; 0 when N or B is 0)."""
+    n2, b2 = c.get("N", 0.0), c.get("B", 0.0)
+    if n2 <= 0 or b2 <= 0:
+        return 0.0
+    return N_MODEL_ALLOWANCE * FLICKER * b2 * tau_min / n2
+
+
+def correlated_chi2(sigma2: np.ndarray, nu: np.ndarray, correlation: np.ndarray, replicas: int,
+                    rng: np.random.Generator) -> np.ndarray:
+    """Replicas (rows) of Allan-variance estimates at k τ: σ²·χ²_ν/ν marginals, joined by a
+    Gaussian copula of correlation ``correlation``.
+
+    z ~ N(0, R) (R's eigenvalues clipped at 0), u = Φ(z), σ̂²_i = σ²_i·F⁻¹_{χ²(ν_i)}(u_i)/ν_i:
+    each estimate has the χ² distribution of its equivalent degrees of freedom and the
+    pairs the correlation of the estimates (:func:`adev_correlation`).
+    """
+    from scipy.stats import chi2, norm
+
+    w, v = np.linalg.eigh(correlation)
+    root = v * np.sqrt(np.clip(w, 0.0, None))
+    z = rng.standard_normal((replicas, sigma2.size)) @ root.T
+    u = np.clip(norm.cdf(z), 1e-15, 1.0 - 1e-15)
+    return sigma2 * chi2.ppf(u, nu) / nu
+
+
+def bootstrap_ratios(tau: np.ndarray, m: np.ndarray, n_phase: int, names: Sequence[str],
+                     c: dict[str, float], correlation: np.ndarray, replicas: int,
+                     rng: np.random.Generator) -> dict[str, np.ndarray]:
+    """θ*/θ̂ of every coefficient in ``names`` over ``replicas`` parametric-bootstrap replicas.
+
+    Each replica is an Allan curve re-simulated from the fitted coefficients ``c`` (the
+    squares, SI) at the fitted τ: :func:`correlated_chi2` with σ² on the fitted curve, ν
+    Greenhall's edf of its dominant term, R the estimates' correlation; then the same
+    weighted NNLS on the same terms. A coefficient fitted as 0 gets no ratios.
+    """
+    A = design_matrix(tau, names)
+    values = np.array([c[n] for n in names])
+    sigma2 = A @ values
+    alpha = _dominant_alpha(tau, c)
+    nu = np.array([edf(int(a), int(mi), n_phase) for a, mi in zip(alpha, m, strict=True)])
+    draws = correlated_chi2(sigma2, nu, correlation, replicas, rng)
+    found = []
+    for y in draws:
+        ci, _, _, _ = _iterate(A, tau, y, m, n_phase, names)
+        found.append(ci)
+    star = np.sqrt(np.array(found))
+    theta = np.sqrt(values)
+    return {n: star[:, i] / theta[i] for i, n in enumerate(names) if theta[i] > 0}
 
 
 @dataclass(frozen=True)
@@ -675,8 +798,13 @@ class FitInputError(ValueError):
 
 
 def fit_curve(curve: AllanCurve, *, axis: str = "x", tau_min: float | None = None,
-              tau_max: float | None = None, overbound: bool = False) -> AllanFit:
-    """Fit Q, N, B, K to ``curve`` (see the module docstring for the method)."""
+              tau_max: float | None = None, overbound: bool = False,
+              replicas: int = BOOTSTRAP_REPLICAS, seed: int = BOOTSTRAP_SEED) -> AllanFit:
+    """Fit Q, N, B, K to ``curve`` (see the module docstring for the method).
+
+    ``replicas`` bootstrap replicas give the intervals (0: none, each interval is the value
+    alone); ``seed`` seeds them.
+    """
     used = np.ones(curve.tau.size, dtype=bool)
     if tau_min is not None:
         used &= curve.tau >= tau_min * (1 - 1e-9)
@@ -694,18 +822,36 @@ def fit_curve(curve: AllanCurve, *, axis: str = "x", tau_min: float | None = Non
     cq, sdq = full.c["Q"], full.sd["Q"]
     keep_q = cq > Q_SIGNIFICANCE * sdq and cq > 0
     result = full if keep_q else _weighted_nnls(tau, y, m, curve.n_phase, curve.tau0, ("N", "B", "K"))
+    ratios = (bootstrap_ratios(tau, m, curve.n_phase, tuple(result.c), result.c, result.correlation,
+                               replicas, np.random.default_rng(seed)) if replicas > 0 else {})
+    allowance_n = n_model_allowance(result.c, float(tau[0]))
     coefficients: dict[str, Coefficient] = {}
     for name in COEFFICIENTS:
-        if name in result.c:
-            c, sd = result.c[name], result.sd[name]
-            nu = 2.0 * (c / sd) ** 2 if sd > 0 else math.inf
-            value = math.sqrt(c)
-            lo, hi = coefficient_interval(value, nu) if c > 0 else (0.0, math.sqrt(Q_SIGNIFICANCE * sd))
-            coefficients[name] = Coefficient(name, value, c, sd, nu, lo, hi)
-        else:  # Q not significant: its upper limit ĉ + 2 SD from the four-term fit
+        if name not in result.c:  # Q not significant: its upper limit ĉ + 2 SD from the four-term fit
             limit = math.sqrt(max(cq, 0.0) + Q_SIGNIFICANCE * sdq)
             coefficients[name] = Coefficient(name, 0.0, max(cq, 0.0), sdq, 0.0, 0.0, limit,
                                              fitted=False)
+            continue
+        c, sd = result.c[name], result.sd[name]
+        value = math.sqrt(c)
+        if c <= 0:  # fitted as 0 (the NNLS boundary): the upper limit ĉ + 2 SD
+            coefficients[name] = Coefficient(name, 0.0, 0.0, sd, 0.0, 0.0,
+                                             math.sqrt(Q_SIGNIFICANCE * sd))
+            continue
+        allowance = allowance_n if name == "N" else 0.0
+        if name in ratios:
+            r = ratios[name]
+            sampling = pivotal_interval(value, r)
+            lo, hi = with_allowance(value, *sampling, allowance)
+            star = (value * r) ** 2
+            spread = float(star.var())
+            nu = 2.0 * float(star.mean()) ** 2 / spread if spread > 0 else math.inf
+        else:
+            sampling, nu = None, math.inf
+            lo, hi = with_allowance(value, value, value, allowance)
+        coefficients[name] = Coefficient(name, value, c, sd, nu, lo, hi, allowance=allowance,
+                                         replicas=int(ratios[name].size) if name in ratios else 0,
+                                         sampling=sampling)
     alpha = _dominant_alpha(curve.tau, result.c)
     nu_all = np.array([edf(int(a), int(mi), curve.n_phase) for a, mi in zip(alpha, curve.m, strict=True)])
     low, high = point_interval(curve.adev, nu_all)
@@ -730,6 +876,11 @@ class _Solution:
     iterations: int
 
 
+_ALPHA_INDEX = np.zeros(5, dtype=np.int64)
+_ALPHA_INDEX[[2, 0, -1, -2]] = [0, 1, 2, 3]
+"""α (2, 0, −1, −2; negative ones index from the end) → its row in the edf table."""
+
+
 def _dominant_alpha(tau: np.ndarray, c: dict[str, float]) -> np.ndarray:
     names = [n for n in COEFFICIENTS if c.get(n, 0.0) > 0] or ["N"]
     parts = design_matrix(tau, names) * np.array([c.get(n, 0.0) for n in names])
@@ -739,27 +890,8 @@ def _dominant_alpha(tau: np.ndarray, c: dict[str, float]) -> np.ndarray:
 def _weighted_nnls(tau: np.ndarray, y: np.ndarray, m: np.ndarray, n_phase: int, tau0: float,
                    names: Sequence[str]) -> _Solution:
     """Weighted NNLS of σ̂² on ``names``, iterated to its fixed point; sandwich covariance."""
-    from scipy.optimize import nnls
-
     A = design_matrix(tau, names)
-    slope = np.gradient(np.log(y), np.log(tau))  # of σ²: -2 (Q), -1 (N), 0 (B), +1 (K)
-    alpha = np.select([slope < -1.5, slope < -0.5, slope < 0.5], [2, 0, -1], -2)
-    sigma2 = y.copy()  # the first pass weighs by the measured points
-    c = np.zeros(len(names))
-    iterations = 0
-    for iterations in range(1, MAX_ITERATIONS + 1):  # noqa: B007 - the count is reported
-        nu = np.array([edf(int(a), int(mi), n_phase) for a, mi in zip(alpha, m, strict=True)])
-        sd = sigma2 * np.sqrt(2.0 / nu)
-        X = A / sd[:, None]
-        norm = np.linalg.norm(X, axis=0)
-        solution, _ = nnls(X / norm, y / sd, maxiter=50 * len(names))
-        c = solution / norm
-        model = A @ c
-        new_alpha = _dominant_alpha(tau, dict(zip(names, c, strict=True)))
-        converged = np.allclose(model, sigma2, rtol=1e-10, atol=0) and np.array_equal(new_alpha, alpha)
-        sigma2, alpha = np.maximum(model, 1e-300), new_alpha
-        if converged:
-            break
+    c, sigma2, alpha, iterations = _iterate(A, tau, y, m, n_phase, names)
     nu = np.array([edf(int(a), int(mi), n_phase) for a, mi in zip(alpha, m, strict=True)])
     sd = sigma2 * np.sqrt(2.0 / nu)
     values = {k: float(v) for k, v in zip(names, c, strict=True)}
@@ -771,6 +903,36 @@ def _weighted_nnls(tau: np.ndarray, y: np.ndarray, m: np.ndarray, n_phase: int, 
            for i, n in enumerate(names)}
     return _Solution(c={n: float(v) for n, v in values.items()}, sd=sds, correlation=R,
                      iterations=iterations)
+
+
+def _iterate(A: np.ndarray, tau: np.ndarray, y: np.ndarray, m: np.ndarray, n_phase: int,
+             names: Sequence[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+    """The weighted NNLS fixed point: (ĉ, σ² on the fitted curve, α per τ, iterations)."""
+    from scipy.optimize import nnls
+
+    slope = np.gradient(np.log(y), np.log(tau))  # of σ²: -2 (Q), -1 (N), 0 (B), +1 (K)
+    alpha = np.select([slope < -1.5, slope < -0.5, slope < 0.5], [2, 0, -1], -2)
+    table = {a: np.array([edf(a, int(mi), n_phase) for mi in m]) for a in (2, 0, -1, -2)}
+    codes = np.array([ALPHA[n] for n in names])
+    sigma2 = y.copy()  # the first pass weighs by the measured points
+    c = np.zeros(len(names))
+    iterations = 0
+    for iterations in range(1, MAX_ITERATIONS + 1):  # noqa: B007 - the count is reported
+        nu = np.choose(_ALPHA_INDEX[alpha], [table[a] for a in (2, 0, -1, -2)])
+        sd = sigma2 * np.sqrt(2.0 / nu)
+        X = A / sd[:, None]
+        norm = np.sqrt(np.einsum("ij,ij->j", X, X))
+        solution, _ = nnls(X / norm, y / sd, maxiter=50 * len(names))
+        c = solution / norm
+        parts = A * c
+        model = parts.sum(axis=1)
+        new_alpha = codes[np.argmax(parts, axis=1)] if np.any(c > 0) else np.zeros_like(alpha)
+        converged = (bool(np.all(np.abs(model - sigma2) <= 1e-10 * np.abs(sigma2)))
+                     and np.array_equal(new_alpha, alpha))
+        sigma2, alpha = np.maximum(model, 1e-300), new_alpha
+        if converged:
+            break
+    return c, sigma2, alpha, iterations
 
 
 def _sandwich(X: np.ndarray, R: np.ndarray, active: np.ndarray) -> np.ndarray:
