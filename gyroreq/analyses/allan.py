@@ -24,23 +24,36 @@ The fit, step by step (docs of each function below):
   their local slope.
 * Q is kept only when it is significant (ĉ_Q > 2 SD); otherwise the fit is repeated
   without it and Q is reported as not detected (with its upper limit).
-* Intervals: the covariance of ĉ is the weighted least-squares sandwich
-  M⁻¹ (Xᵀ R X) M⁻¹ with the *correlation* R of the ADEV estimates at different τ.
-  Overlapping estimates one octave apart share much of their data: their correlation is
-  0.5 (white rate noise), 0.7 (flicker) and 0.9 (random-walk rate). Ignoring it made the
-  N, B and K intervals 1.3, 1.5 and 4 to 6 times too narrow in a Monte Carlo of logs with
-  all three terms. R is the large-sample correlation computed from the fitted noise
-  spectrum (:func:`adev_correlation`). Each coefficient's interval
-  is then a χ² interval with ν = 2(ĉ/SD)² degrees of freedom (the same
-  :func:`allantools.confidence_interval` as for a point; asymmetric, never below zero).
+* The covariance of ĉ is the weighted least-squares sandwich M⁻¹ (Xᵀ R X) M⁻¹ with the
+  *correlation* R of the ADEV estimates at different τ. Overlapping estimates one octave
+  apart share much of their data: their correlation is 0.5 (white rate noise), 0.7
+  (flicker) and 0.9 (random-walk rate). R is the large-sample correlation computed from
+  the fitted noise spectrum (:func:`adev_correlation`). The covariance gives the SD of
+  each ĉ: Q's significance test, the upper limit of a coefficient fitted as 0
+  (√(ĉ + 2 SD)), and the studentization of the bootstrap.
+* Intervals: a parametric bootstrap (:func:`bootstrap_replicas`). :data:`BOOTSTRAP_REPLICAS`
+  Allan curves are re-simulated from the fitted coefficients (each estimate χ² with
+  Greenhall's edf on the fitted curve, the estimates joined by a Gaussian copula with R)
+  and refitted; the 68.3 % interval is the bootstrap-t interval on ln ĉ
+  (:func:`studentized_interval`): the estimate is always inside it. The χ² interval with
+  ν = 2(ĉ/SD)² that it replaces put B's and K's intervals too wide where K dominates few
+  octaves, and for a weak coefficient (ν < 0.2) its lower end above the estimate.
+  Re-simulating the curve instead of the log costs the same for every record length
+  (a replica log of 10⁷ samples costs seconds); over 100 logs of 2¹⁵ samples both gave
+  the same coverage within its binomial error (docs/model.md, "Allan fit").
+* N's interval also carries a model-error allowance (:func:`n_model_allowance`,
+  :data:`N_MODEL_ALLOWANCE`): what the flicker does above the fitted band is not in the
+  model but moves N.
 * ``overbound``: all coefficients scaled by the smallest common factor ≥ 1 for which the
   fitted curve is at or above the measured ADEV at every fitted τ.
 
 The datasheet written from it (:func:`datasheet_document`) is in this repository's
 datasheet format, validated by :func:`gyroreq.inputs.datasheet.load_datasheet`: each value
 has ``statistic: fitted`` and a ``fit`` block (68.3 % interval, τ range, record length,
-samples, log); Q enters the pulse-value term as ``kind: allan_q`` (μ = √12·Q, an assumption
-stated with it); the method and the axes are in ``notes``.
+samples, log); a coefficient of N, B, K that every axis fits as 0 is written as its upper
+limit with ``statistic: limit`` (a bound to the budgets, not 0); Q enters the pulse-value
+term as ``kind: allan_q`` (μ = √12·Q, an assumption stated with it); the method and the
+axes are in ``notes``.
 """
 
 from __future__ import annotations
@@ -664,23 +677,33 @@ def log_scaled_interval(value: float, low: float, high: float,
     return min(lo, value), max(hi, value)
 
 
-def pivotal_interval(value: float, ratios: np.ndarray, ci: float = ONE_SIGMA) -> tuple[float, float]:
-    """The bootstrap interval of a scale parameter from the replicas' ratios r = θ*/θ̂.
+def studentized_interval(c: float, sd: float, c_star: np.ndarray, sd_star: np.ndarray,
+                         ci: float = ONE_SIGMA) -> tuple[float, float]:
+    """The bootstrap-t interval of a coefficient θ = √c from replicas (ĉ*, SD*) of its fit.
 
-    Pivotal on the ratio (exact when θ̂/θ has a distribution free of θ, as for a χ²
-    variance): (θ̂/r_hi, θ̂/r_lo), with r_lo and r_hi the (1 ∓ ci)/2 quantiles of r. It
-    holds θ̂ whenever r_lo ≤ 1 ≤ r_hi; an end beyond θ̂ (a bootstrap biased that way) is
-    set to θ̂. When at least (1 − ci)/2 of the replicas are 0 (r_lo = 0: zero is within
-    the interval) the interval is (0, θ̂·r_hi), the percentile interval, whose upper end
-    is finite.
+    On the log of c: t* = (ln ĉ* − ln ĉ)/(SD*/ĉ*) per replica, with the fit's own SD
+    formula for each; the interval of c is (ĉ·e^(−t_hi·s), ĉ·e^(−t_lo·s)), s = SD/ĉ, t_lo
+    and t_hi the (1 ∓ ci)/2 quantiles of t* (a replica fitted as 0 has t* = −∞). The
+    studentization takes care of a spread that grows as the coefficient shrinks (K beside
+    B), which a plain ratio pivot does not. The value is always inside: an end beyond it
+    is set to it. When at least (1 − ci)/2 of the replicas are 0, zero is within the
+    interval: (0, the replicas' (1 + ci)/2 quantile of √ĉ*), the percentile upper end.
     """
-    tail = (1.0 - ci) / 2.0
-    r_lo, r_hi = (float(q) for q in np.quantile(ratios, [tail, 1.0 - tail]))
-    if value <= 0:
+    if c <= 0:
         return 0.0, 0.0
-    if r_lo <= 0:
-        return 0.0, value * max(r_hi, 1.0)
-    return min(value / r_hi, value), max(value / r_lo, value)
+    value = math.sqrt(c)
+    tail = (1.0 - ci) / 2.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.where(c_star > 0, (np.log(c_star) - math.log(c)) * c_star / sd_star, -np.inf)
+    t = np.where(np.isnan(t), 0.0, t)  # SD* = 0 and ĉ* = ĉ: no spread
+    t_lo, t_hi = (float(q) for q in np.quantile(t, [tail, 1.0 - tail], method="inverted_cdf"))
+    if not math.isfinite(t_lo):
+        upper = float(np.quantile(np.sqrt(np.clip(c_star, 0.0, None)), 1.0 - tail))
+        return 0.0, max(upper, value)
+    s = sd / c
+    lo = value * math.exp(-0.5 * t_hi * s)
+    hi = value * math.exp(-0.5 * t_lo * s)
+    return min(lo, value), max(hi, value)
 
 
 def with_allowance(value: float, low: float, high: float, allowance: float) -> tuple[float, float]:
@@ -724,15 +747,29 @@ def correlated_chi2(sigma2: np.ndarray, nu: np.ndarray, correlation: np.ndarray,
     return sigma2 * chi2.ppf(u, nu) / nu
 
 
-def bootstrap_ratios(tau: np.ndarray, m: np.ndarray, n_phase: int, names: Sequence[str],
-                     c: dict[str, float], correlation: np.ndarray, replicas: int,
-                     rng: np.random.Generator) -> dict[str, np.ndarray]:
-    """θ*/θ̂ of every coefficient in ``names`` over ``replicas`` parametric-bootstrap replicas.
+@dataclass(frozen=True)
+class Replicas:
+    """A parametric bootstrap of one fit: per replica (rows) and term (columns) ĉ* and SD*."""
 
-    Each replica is an Allan curve re-simulated from the fitted coefficients ``c`` (the
-    squares, SI) at the fitted τ: :func:`correlated_chi2` with σ² on the fitted curve, ν
-    Greenhall's edf of its dominant term, R the estimates' correlation; then the same
-    weighted NNLS on the same terms. A coefficient fitted as 0 gets no ratios.
+    names: tuple[str, ...]
+    c: np.ndarray
+    sd: np.ndarray
+
+    def column(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        i = self.names.index(name)
+        return self.c[:, i], self.sd[:, i]
+
+
+def bootstrap_replicas(tau: np.ndarray, m: np.ndarray, n_phase: int, names: Sequence[str],
+                       c: dict[str, float], correlation: np.ndarray, replicas: int,
+                       rng: np.random.Generator) -> Replicas:
+    """Refits of ``replicas`` Allan curves re-simulated from the fitted coefficients ``c``.
+
+    Each replica is a set of Allan-variance estimates at the fitted τ (:func:`correlated_chi2`
+    with σ² on the fitted curve, ν Greenhall's edf of its dominant term and R the
+    estimates' correlation, ``correlation``), fitted by the same weighted NNLS on the same
+    terms (the choice of Q is not redone), with the SD of each ĉ* by the fit's own
+    sandwich formula (with the same R).
     """
     A = design_matrix(tau, names)
     values = np.array([c[n] for n in names])
@@ -740,13 +777,12 @@ def bootstrap_ratios(tau: np.ndarray, m: np.ndarray, n_phase: int, names: Sequen
     alpha = _dominant_alpha(tau, c)
     nu = np.array([edf(int(a), int(mi), n_phase) for a, mi in zip(alpha, m, strict=True)])
     draws = correlated_chi2(sigma2, nu, correlation, replicas, rng)
-    found = []
+    found, sds = [], []
     for y in draws:
-        ci, _, _, _ = _iterate(A, tau, y, m, n_phase, names)
+        ci, model, alpha_i, _ = _iterate(A, tau, y, m, n_phase, names)
         found.append(ci)
-    star = np.sqrt(np.array(found))
-    theta = np.sqrt(values)
-    return {n: star[:, i] / theta[i] for i, n in enumerate(names) if theta[i] > 0}
+        sds.append(_sds(A, model, alpha_i, m, n_phase, correlation, ci))
+    return Replicas(names=tuple(names), c=np.array(found), sd=np.array(sds))
 
 
 @dataclass(frozen=True)
@@ -822,8 +858,9 @@ def fit_curve(curve: AllanCurve, *, axis: str = "x", tau_min: float | None = Non
     cq, sdq = full.c["Q"], full.sd["Q"]
     keep_q = cq > Q_SIGNIFICANCE * sdq and cq > 0
     result = full if keep_q else _weighted_nnls(tau, y, m, curve.n_phase, curve.tau0, ("N", "B", "K"))
-    ratios = (bootstrap_ratios(tau, m, curve.n_phase, tuple(result.c), result.c, result.correlation,
-                               replicas, np.random.default_rng(seed)) if replicas > 0 else {})
+    boot = (bootstrap_replicas(tau, m, curve.n_phase, tuple(result.c), result.c,
+                               result.correlation, replicas, np.random.default_rng(seed))
+            if replicas > 0 else None)
     allowance_n = n_model_allowance(result.c, float(tau[0]))
     coefficients: dict[str, Coefficient] = {}
     for name in COEFFICIENTS:
@@ -839,18 +876,16 @@ def fit_curve(curve: AllanCurve, *, axis: str = "x", tau_min: float | None = Non
                                              math.sqrt(Q_SIGNIFICANCE * sd))
             continue
         allowance = allowance_n if name == "N" else 0.0
-        if name in ratios:
-            r = ratios[name]
-            sampling = pivotal_interval(value, r)
-            lo, hi = with_allowance(value, *sampling, allowance)
-            star = (value * r) ** 2
-            spread = float(star.var())
-            nu = 2.0 * float(star.mean()) ** 2 / spread if spread > 0 else math.inf
-        else:
-            sampling, nu = None, math.inf
-            lo, hi = with_allowance(value, value, value, allowance)
+        sampling: tuple[float, float] | None = None
+        nu = math.inf
+        if boot is not None:
+            c_star, sd_star = boot.column(name)
+            sampling = studentized_interval(c, sd, c_star, sd_star)
+            spread = float(c_star.var())
+            nu = 2.0 * float(c_star.mean()) ** 2 / spread if spread > 0 else math.inf
+        lo, hi = with_allowance(value, *(sampling or (value, value)), allowance)
         coefficients[name] = Coefficient(name, value, c, sd, nu, lo, hi, allowance=allowance,
-                                         replicas=int(ratios[name].size) if name in ratios else 0,
+                                         replicas=replicas if boot is not None else 0,
                                          sampling=sampling)
     alpha = _dominant_alpha(curve.tau, result.c)
     nu_all = np.array([edf(int(a), int(mi), curve.n_phase) for a, mi in zip(alpha, curve.m, strict=True)])
@@ -892,17 +927,21 @@ def _weighted_nnls(tau: np.ndarray, y: np.ndarray, m: np.ndarray, n_phase: int, 
     """Weighted NNLS of σ̂² on ``names``, iterated to its fixed point; sandwich covariance."""
     A = design_matrix(tau, names)
     c, sigma2, alpha, iterations = _iterate(A, tau, y, m, n_phase, names)
-    nu = np.array([edf(int(a), int(mi), n_phase) for a, mi in zip(alpha, m, strict=True)])
-    sd = sigma2 * np.sqrt(2.0 / nu)
     values = {k: float(v) for k, v in zip(names, c, strict=True)}
     R = adev_correlation(m, tau0, values)
-    X = A / sd[:, None]
-    cov = _sandwich(X, R, c > 0)
-    full = _sandwich(X, R, np.ones(len(names), dtype=bool))
-    sds = {n: float(math.sqrt(max(cov[i, i] if c[i] > 0 else full[i, i], 0.0)))
-           for i, n in enumerate(names)}
-    return _Solution(c={n: float(v) for n, v in values.items()}, sd=sds, correlation=R,
+    sd = _sds(A, sigma2, alpha, m, n_phase, R, c)
+    return _Solution(c=values, sd={n: float(sd[i]) for i, n in enumerate(names)}, correlation=R,
                      iterations=iterations)
+
+
+def _sds(A: np.ndarray, sigma2: np.ndarray, alpha: np.ndarray, m: np.ndarray, n_phase: int,
+         R: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """SD of each ĉ: the sandwich over the active terms (over all for a term fitted as 0)."""
+    nu = np.array([edf(int(a), int(mi), n_phase) for a, mi in zip(alpha, m, strict=True)])
+    X = A / (sigma2 * np.sqrt(2.0 / nu))[:, None]
+    cov = _sandwich(X, R, c > 0)
+    full = _sandwich(X, R, np.ones(c.size, dtype=bool)) if np.any(c <= 0) else cov
+    return np.sqrt(np.clip(np.where(c > 0, np.diag(cov), np.diag(full)), 0.0, None))
 
 
 def _iterate(A: np.ndarray, tau: np.ndarray, y: np.ndarray, m: np.ndarray, n_phase: int,
@@ -1124,9 +1163,11 @@ def method_text(analysis: AllanAnalysis) -> str:
             f"of the record; Greenhall's edf per tau for the dominant noise type; weighted NNLS "
             f"of sigma^2 = 3Q^2/tau^2 + N^2/tau + (2 ln2/pi) B^2 + K^2 tau/3 (IEEE Std 952-1997 "
             f"Annex C), weights 1/SD of each sigma^2 from its edf on the fitted curve. Intervals: "
-            f"68.3 % chi-square intervals from the fit's covariance (weighted least-squares "
-            f"sandwich with the correlation of the ADEV estimates between tau), nu = "
-            f"2 (c/SD)^2 per coefficient.")
+            f"68.3 %, from a parametric bootstrap: {BOOTSTRAP_REPLICAS} Allan curves re-simulated "
+            f"from the fitted coefficients (chi-square estimates of Greenhall's edf, correlated "
+            f"between tau as the fitted noise makes them), refitted, bootstrap-t on log c; N's "
+            f"interval widened by a model-error allowance, the flicker floor's share of sigma^2 "
+            f"at the shortest tau relative to the white term's.")
 
 
 def _provenance(analysis: AllanAnalysis, fit: AllanFit) -> str:
@@ -1134,6 +1175,44 @@ def _provenance(analysis: AllanAnalysis, fit: AllanFit) -> str:
     return (f"tau {_seconds(lo)} to {_seconds(hi)} ({fit.n_used} octave points), record "
             f"{_duration(analysis.record_s)} ({analysis.log.n_samples} samples at "
             f"{analysis.rate_hz:g} Hz)")
+
+
+def _g_up(value: float, digits: int = 4) -> float:
+    """``value`` rounded *up* to ``digits`` significant figures (a limit is never understated)."""
+    rounded = _g(value, digits)
+    if rounded >= value or value <= 0:
+        return rounded
+    return _g(rounded + 10.0 ** (math.floor(math.log10(value)) - digits + 1), digits)
+
+
+def _limit_entry(analysis: AllanAnalysis, name: str) -> dict[str, Any] | None:
+    """The datasheet entry of a coefficient every axis fits as 0: its upper limit as a bound.
+
+    The largest upper limit √(ĉ + 2 SD) over the axes (ĉ = 0 at the fit's boundary, SD
+    from the fit's covariance), ``statistic: limit``: budgets read it as a uniform bound
+    (1σ = limit/√3), not as 0. None when no axis gives a positive, finite limit.
+    """
+    q = analysis.sensor.quantities[name]
+    axis, fit = max(analysis.fits.items(), key=lambda item: item[1].coefficients[name].high)
+    coef = fit.coefficients[name]
+    if not (coef.high > 0 and math.isfinite(coef.high)):
+        return None
+    limit = _g_up(analysis.in_unit(name, coef.high))
+    several = len(analysis.fits) > 1
+    which = f"axis {axis}" + (f", the largest of {', '.join(analysis.fits)}" if several else "")
+    derate = f"; overbound: the fit x {fit.overbound:.4g}" if fit.overbound > 1 else ""
+    entry: dict[str, Any] = {"value": limit, "unit": q.unit, "statistic": "limit"}
+    if q.kind:
+        entry["kind"] = q.kind
+    entry["as_published"] = (f"{name} < {_fmt(limit)} {q.unit} (not detected: fitted as 0; upper "
+                             f"limit sqrt(c + 2 SD) of c = {name}^2), from the Allan deviation of "
+                             f"{Path(analysis.log.file).name} ({which})")
+    entry["assumption"] = (f"statistic: limit, an upper limit (IEEE 952 Annex C, weighted NNLS: "
+                           f"{name} at the boundary c = 0; the limit is c + 2 SD with the SD of c "
+                           f"from the fit's covariance); a budget reads it as a bound, uniform "
+                           f"within +-limit (1 sigma = limit/sqrt(3)), not as 0; "
+                           f"{_provenance(analysis, fit)}{derate}")
+    return entry
 
 
 def datasheet_document(analysis: AllanAnalysis, meta: DatasheetMeta | None = None) -> dict[str, Any]:
@@ -1152,8 +1231,19 @@ def datasheet_document(analysis: AllanAnalysis, meta: DatasheetMeta | None = Non
         if worst is None:
             limits = ", ".join(f"{a}: < {_fmt(analysis.in_unit(name, f.coefficients[name].high), 3)}"
                                for a, f in analysis.fits.items())
-            notes.append(f"{q.name}: not detected ({'not significant' if name == 'Q' else 'fitted as 0'}; "
-                         f"upper limit (c + 2 SD) {limits} {q.unit}); left out")
+            bound = None if name == "Q" else _limit_entry(analysis, name)
+            if bound is None:
+                why = "not significant" if name == "Q" else "fitted as 0"
+                notes.append(f"{q.name}: not detected ({why}; upper limit (c + 2 SD) {limits} "
+                             f"{q.unit}); left out")
+            elif q.term is None:
+                other.append({"name": q.name, "as_published": bound["as_published"],
+                              "value": bound["value"], "unit": q.unit,
+                              "note": f"{bound['assumption']}; no such term in the model"})
+            else:
+                values[q.term.split(".", 1)[1]] = bound
+                notes.append(f"{q.name}: not detected (fitted as 0); its upper limit ({limits} "
+                             f"{q.unit}) is stated as a bound, statistic: limit")
             continue
         axis, coef = worst
         fit = analysis.fits[axis]
@@ -1167,8 +1257,13 @@ def datasheet_document(analysis: AllanAnalysis, meta: DatasheetMeta | None = Non
                      f"({which})")
         weak = "" if coef.significant else (f"; not significant ({name}^2 below 2 SD of its fit: "
                                              f"the interval is the information)")
-        assumption = (f"statistic: fitted (IEEE 952 Annex C, weighted NNLS); 68.3 % interval from "
-                      f"the fit's covariance; {_provenance(analysis, fit)}{derate}{weak}")
+        allowance = (f", widened by a model-error allowance of {coef.allowance:.2%} (the flicker "
+                     f"floor's share of sigma^2 at the shortest tau relative to the white term's)"
+                     if coef.allowance > 0 else "")
+        assumption = (f"statistic: fitted (IEEE 952 Annex C, weighted NNLS); 68.3 % interval from a "
+                      f"parametric bootstrap ({coef.replicas} Allan curves re-simulated from the fit "
+                      f"and refitted, bootstrap-t){allowance}; {_provenance(analysis, fit)}{derate}"
+                      f"{weak}")
         entry: dict[str, Any] = {"value": _g(value), "unit": q.unit, "statistic": "fitted"}
         if q.kind:
             entry["kind"] = q.kind

@@ -18,11 +18,14 @@ exact for these discrete processes, at τ = m τ0)::
 
     σ²(τ) = N²/τ + Σ_k q_k · 2 sin⁴(π k m/M) / (m² sin²(π k/M)) + K² (τ/3 + τ0²/(6τ))
 
-For M → ∞ the flicker sum is the closed form (2 ln 2/π)·B² (σ = 0.6643·B) at every τ;
-the band limits f_l = 1/(M τ0) and f_h = 1/(2 τ0) bend it at both ends: the ratio of the
-flicker sum to the closed form is 0.89 at m = 1, 0.98 at m = 2, within 0.5 % for
-4 ≤ m ≤ M/64 and 0.97 at m = M/16 (the longest τ, a quarter of the record, when
-M = 4 n). docs/model.md, "Allan fit".
+Well inside the band f_l = 1/(M τ0) ≪ 1/τ ≪ f_h = 1/(2 τ0) the flicker sum is the
+closed form (2 ln 2/π)·B² of IEEE Std 952 (σ = 0.6643·B: ∫₀^∞ sin⁴x/x³ dx = ln 2). The
+band limits bend it at both ends. At the top, the discrete spectrum up to the Nyquist
+frequency gives more than the closed form: 1.19 × at m = 1, 1.09 × at m = 2, 1.03 × at
+m = 4, within 1 % from m = 8 (the limit M → ∞ of the sum, (1/ln 2)∫₀^{π/2} sin⁴(m u)/
+(m² sin² u)·du/u at m = 1 … 4). At the bottom, no power below f_l: within 1 % up to
+m = M/32 and 0.995 × at m = M/16, the longest τ (a quarter of the record) when M = 4 n.
+docs/model.md, "Allan fit".
 """
 
 from __future__ import annotations
@@ -37,7 +40,7 @@ FLICKER_FACTOR = 2.0 * math.log(2.0) / math.pi
 
 FLICKER_PADDING = 4
 """The flicker circle is at least this many times the record (its lowest frequency a
-quarter of the record's): the closed form then holds to 3 % at a quarter of the record."""
+quarter of the record's): the closed form then holds to 0.5 % at a quarter of the record."""
 
 
 def synthesis_length(n: int, padding: int = FLICKER_PADDING) -> int:
