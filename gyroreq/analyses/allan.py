@@ -36,11 +36,11 @@ The fit, step by step (docs of each function below):
   Greenhall's edf on the fitted curve, the estimates joined by a Gaussian copula with R)
   and refitted; the 68.3 % interval is the bootstrap-t interval on ln ĉ
   (:func:`studentized_interval`): the estimate is always inside it. The χ² interval with
-  ν = 2(ĉ/SD)² that it replaces put B's and K's intervals too wide where K dominates few
-  octaves, and for a weak coefficient (ν < 0.2) its lower end above the estimate.
+  ν = 2(ĉ/SD)² that it replaces covered K in 82 % of 100 logs where K dominates three
+  octaves, and put its lower end above the estimate for a weak coefficient (ν < 0.2).
   Re-simulating the curve instead of the log costs the same for every record length
-  (a replica log of 10⁷ samples costs seconds); over 100 logs of 2¹⁵ samples both gave
-  the same coverage within its binomial error (docs/model.md, "Allan fit").
+  (1.3 ms a replica; a replica log of 10⁷ samples takes 7 s); over 100 logs of 2¹⁵
+  samples both gave the same coverage within its binomial error (docs/model.md, "Allan fit").
 * N's interval also carries a model-error allowance (:func:`n_model_allowance`,
   :data:`N_MODEL_ALLOWANCE`): what the flicker does above the fitted band is not in the
   model but moves N.
@@ -667,11 +667,11 @@ def log_scaled_interval(value: float, low: float, high: float,
     low_ci = value·(low/value)^z, high_ci = value·(high/value)^z with z = Φ⁻¹((1 + ci)/2);
     low = 0 stays 0. For value ≤ 0 the interval is (0, high): an upper limit.
     """
-    from scipy.stats import norm
+    from scipy.special import ndtri
 
     if value <= 0:
         return 0.0, high
-    z = float(norm.ppf(0.5 + ci / 2.0))
+    z = float(ndtri(0.5 + ci / 2.0))
     lo = value * (low / value) ** z if low > 0 else 0.0
     hi = value * (high / value) ** z if math.isfinite(high) else math.inf
     return min(lo, value), max(hi, value)
@@ -738,13 +738,13 @@ def correlated_chi2(sigma2: np.ndarray, nu: np.ndarray, correlation: np.ndarray,
     each estimate has the χ² distribution of its equivalent degrees of freedom and the
     pairs the correlation of the estimates (:func:`adev_correlation`).
     """
-    from scipy.stats import chi2, norm
+    from scipy.special import gammaincinv, ndtr
 
     w, v = np.linalg.eigh(correlation)
     root = v * np.sqrt(np.clip(w, 0.0, None))
     z = rng.standard_normal((replicas, sigma2.size)) @ root.T
-    u = np.clip(norm.cdf(z), 1e-15, 1.0 - 1e-15)
-    return sigma2 * chi2.ppf(u, nu) / nu
+    u = np.clip(ndtr(z), 1e-15, 1.0 - 1e-15)
+    return sigma2 * (2.0 * gammaincinv(nu / 2.0, u)) / nu  # χ²_ν quantile = 2·P⁻¹(ν/2, u)
 
 
 @dataclass(frozen=True)
