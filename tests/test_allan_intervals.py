@@ -132,11 +132,14 @@ def test_n_interval_carries_the_model_error_allowance():
     The allowance is ρ = (2 ln 2/π)·B̂²·τ_min/N̂² (6.2 % here), computed here from the
     fitted values; N̂ scatters by 0.82 % (SD over 60 logs, including the few where a
     spurious Q takes 2-3 % off N), so a miss would be a 7 SD event. The χ² intervals of
-    the previous method (±0.55 %) covered N in 42 % of the logs.
+    the previous method (±0.55 %) missed N in 3 of these 10 logs (in 58 % of the 60).
     """
-    for fit in population(CONFIG_A, 10, 100):
+    fits = list(population(CONFIG_A, 10, 100))
+    missed = [(f.coefficients["N"].low, f.coefficients["N"].high) for f in fits
+              if not f.coefficients["N"].low <= CONFIG_A["white"] <= f.coefficients["N"].high]
+    assert not missed, missed
+    for fit in fits:
         n, b = fit.coefficients["N"], fit.coefficients["B"]
-        assert n.low <= CONFIG_A["white"] <= n.high, (n.low, n.value, n.high)
         rho = FLICKER * b.value ** 2 * fit.tau_range[0] / n.value ** 2
         assert n.allowance == pytest.approx(rho, rel=1e-12)
         assert b.allowance == 0 and fit.coefficients["K"].allowance == 0
