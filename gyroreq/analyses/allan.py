@@ -24,23 +24,36 @@ The fit, step by step (docs of each function below):
   their local slope.
 * Q is kept only when it is significant (ĉ_Q > 2 SD); otherwise the fit is repeated
   without it and Q is reported as not detected (with its upper limit).
-* Intervals: the covariance of ĉ is the weighted least-squares sandwich
-  M⁻¹ (Xᵀ R X) M⁻¹ with the *correlation* R of the ADEV estimates at different τ.
-  Overlapping estimates one octave apart share much of their data: their correlation is
-  0.5 (white rate noise), 0.7 (flicker) and 0.9 (random-walk rate). Ignoring it made the
-  N, B and K intervals 1.3, 1.5 and 4 to 6 times too narrow in a Monte Carlo of logs with
-  all three terms. R is the large-sample correlation computed from the fitted noise
-  spectrum (:func:`adev_correlation`). Each coefficient's interval
-  is then a χ² interval with ν = 2(ĉ/SD)² degrees of freedom (the same
-  :func:`allantools.confidence_interval` as for a point; asymmetric, never below zero).
+* The covariance of ĉ is the weighted least-squares sandwich M⁻¹ (Xᵀ R X) M⁻¹ with the
+  *correlation* R of the ADEV estimates at different τ. Overlapping estimates one octave
+  apart share much of their data: their correlation is 0.5 (white rate noise), 0.7
+  (flicker) and 0.9 (random-walk rate). R is the large-sample correlation computed from
+  the fitted noise spectrum (:func:`adev_correlation`). The covariance gives the SD of
+  each ĉ: Q's significance test, the upper limit of a coefficient fitted as 0
+  (√(ĉ + 2 SD)), and the studentization of the bootstrap.
+* Intervals: a parametric bootstrap (:func:`bootstrap_replicas`). :data:`BOOTSTRAP_REPLICAS`
+  Allan curves are re-simulated from the fitted coefficients (each estimate χ² with
+  Greenhall's edf on the fitted curve, the estimates joined by a Gaussian copula with R)
+  and refitted; the 68.3 % interval is the bootstrap-t interval on ln ĉ
+  (:func:`studentized_interval`): the estimate is always inside it. The χ² interval with
+  ν = 2(ĉ/SD)² that it replaces covered K in 82 % of 100 logs where K dominates three
+  octaves, and put its lower end above the estimate for a weak coefficient (ν < 0.2).
+  Re-simulating the curve instead of the log costs the same for every record length
+  (1.3 ms a replica; a replica log of 10⁷ samples takes 7 s); over 100 logs of 2¹⁵
+  samples both gave the same coverage within its binomial error (docs/model.md, "Allan fit").
+* N's interval also carries a model-error allowance (:func:`n_model_allowance`,
+  :data:`N_MODEL_ALLOWANCE`): what the flicker does above the fitted band is not in the
+  model but moves N.
 * ``overbound``: all coefficients scaled by the smallest common factor ≥ 1 for which the
   fitted curve is at or above the measured ADEV at every fitted τ.
 
 The datasheet written from it (:func:`datasheet_document`) is in this repository's
 datasheet format, validated by :func:`gyroreq.inputs.datasheet.load_datasheet`: each value
 has ``statistic: fitted`` and a ``fit`` block (68.3 % interval, τ range, record length,
-samples, log); Q enters the pulse-value term as ``kind: allan_q`` (μ = √12·Q, an assumption
-stated with it); the method and the axes are in ``notes``.
+samples, log); a coefficient of N, B, K that every axis fits as 0 is written as its upper
+limit with ``statistic: limit`` (a bound to the budgets, not 0); Q enters the pulse-value
+term as ``kind: allan_q`` (μ = √12·Q, an assumption stated with it); the method and the
+axes are in ``notes``.
 """
 
 from __future__ import annotations
@@ -599,22 +612,49 @@ def adev_correlation(m: np.ndarray, tau0: float, c: dict[str, float],
 
 # --------------------------------------------------------------------------- fit
 
+BOOTSTRAP_REPLICAS = 200
+"""Replicas of the parametric bootstrap (the 15.9 % and 84.1 % quantiles of 200 replicas
+put each end of the 68.3 % interval within about 0.1 of its half-width)."""
+
+BOOTSTRAP_SEED = 952
+"""The bootstrap's seed: the same log gives the same intervals."""
+
+N_MODEL_ALLOWANCE = 1.0
+"""N's model-error allowance, as a multiple of ρ = (2 ln 2/π)·B²·τ_min/N², the flicker
+floor's share of σ² at the shortest fitted τ relative to the white term's. What the flicker
+does above the fit's band is not in the model, yet it sets σ² at the first octaves: the fit
+of the exact Allan variance of white plus flicker noise with the same N and B, the flicker
+made three ways (spectral synthesis up to the Nyquist frequency, and sums of first-order
+Gauss-Markov processes from correlation times 0.3 τ0 and 3 τ0), gave N off by +0.09 ρ,
++0.33 ρ and −0.87 ρ for ρ from 0.001 to 0.3 (docs/model.md, "Allan fit")."""
+
+
 @dataclass(frozen=True)
 class Coefficient:
-    """One fitted coefficient (SI): value √ĉ, SD of ĉ, and its χ² interval."""
+    """One fitted coefficient (SI): value √ĉ, the covariance SD of ĉ, its bootstrap interval."""
 
     name: str
     value: float
     variance: float
     variance_sd: float
+    """SD of ĉ from the fit's covariance: the significance test and the upper limit."""
     edf: float
-    """ν = 2(ĉ/SD)²: the coefficient's equivalent degrees of freedom (inf when exact)."""
+    """The bootstrap's equivalent degrees of freedom of ĉ, 2·mean(ĉ*)²/var(ĉ*) (inf: exact)."""
     low: float
     high: float
+    """The 68.3 % interval (model-error allowance included); for a coefficient that is
+    not present (fitted as 0, or Q not significant), ``low`` is 0 and ``high`` the upper
+    limit √(ĉ + 2 SD)."""
     fitted: bool = True
     """False: not in the final fit (Q not significant); ``high`` is then an upper limit."""
     scale: float = 1.0
     """The overbound factor applied to value, low and high."""
+    allowance: float = 0.0
+    """The relative model-error allowance in the interval (N only; 0 for the others)."""
+    replicas: int = 0
+    """The bootstrap replicas behind the interval (0: none, the coefficient is 0)."""
+    sampling: tuple[float, float] | None = None
+    """The bootstrap's 68.3 % interval alone (no allowance), unscaled; None without one."""
 
     @property
     def present(self) -> bool:
@@ -626,24 +666,143 @@ class Coefficient:
         return self.present and self.variance > Q_SIGNIFICANCE * self.variance_sd
 
     def interval(self, ci: float = ONE_SIGMA) -> tuple[float, float]:
-        """The χ² interval at confidence ``ci`` (0.6827: 1σ; 0.9973: 3σ), scaled."""
-        return coefficient_interval(self.value / self.scale, self.edf, ci, self.scale)
+        """The interval at confidence ``ci`` (0.6827: 1σ; 0.9973: 3σ), scaled.
+
+        At 68.3 % it is the bootstrap's; at another confidence each end's distance from the
+        value on a log scale is multiplied by z/1, z = Φ⁻¹((1 + ci)/2): a log-normal
+        extrapolation of the 68.3 % ends (200 replicas cannot give a 99.73 % quantile).
+        The value always lies inside; a coefficient that is not present gives (0, upper limit).
+        """
+        return log_scaled_interval(self.value, self.low, self.high, ci)
 
     def scaled(self, factor: float) -> Coefficient:
         return replace(self, value=self.value * factor, low=self.low * factor,
                        high=self.high * factor, scale=self.scale * factor)
 
 
-def coefficient_interval(value: float, nu: float, ci: float = ONE_SIGMA,
-                         scale: float = 1.0) -> tuple[float, float]:
+def log_scaled_interval(value: float, low: float, high: float,
+                        ci: float = ONE_SIGMA) -> tuple[float, float]:
+    """The 68.3 % interval (low, high) of ``value`` carried to confidence ``ci`` on a log scale.
+
+    low_ci = value·(low/value)^z, high_ci = value·(high/value)^z with z = Φ⁻¹((1 + ci)/2);
+    low = 0 stays 0. For value ≤ 0 the interval is (0, high): an upper limit.
+    """
+    from scipy.special import ndtri
+
     if value <= 0:
+        return 0.0, high
+    z = float(ndtri(0.5 + ci / 2.0))
+    lo = value * (low / value) ** z if low > 0 else 0.0
+    hi = value * (high / value) ** z if math.isfinite(high) else math.inf
+    return min(lo, value), max(hi, value)
+
+
+def studentized_interval(c: float, sd: float, c_star: np.ndarray, sd_star: np.ndarray,
+                         ci: float = ONE_SIGMA) -> tuple[float, float]:
+    """The bootstrap-t interval of a coefficient θ = √c from replicas (ĉ*, SD*) of its fit.
+
+    On the log of c: t* = (ln ĉ* − ln ĉ)/(SD*/ĉ*) per replica, with the fit's own SD
+    formula for each; the interval of c is (ĉ·e^(−t_hi·s), ĉ·e^(−t_lo·s)), s = SD/ĉ, t_lo
+    and t_hi the (1 ∓ ci)/2 quantiles of t* (a replica fitted as 0 has t* = −∞). The
+    studentization takes care of a spread that grows as the coefficient shrinks (K beside
+    B), which a plain ratio pivot does not. The value is always inside: an end beyond it
+    is set to it. When at least (1 − ci)/2 of the replicas are 0, zero is within the
+    interval: (0, the replicas' (1 + ci)/2 quantile of √ĉ*), the percentile upper end.
+    """
+    if c <= 0:
         return 0.0, 0.0
-    if not math.isfinite(nu) or nu > 1e9:
-        return value * scale, value * scale
-    at = require_allantools()
-    with np.errstate(divide="ignore", invalid="ignore"):  # ν → 0: an upper end of +inf
-        lo, hi = at.confidence_interval(value, max(nu, 1e-3), ci=ci)
-    return float(lo) * scale, float(hi) * scale
+    value = math.sqrt(c)
+    tail = (1.0 - ci) / 2.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.where(c_star > 0, (np.log(c_star) - math.log(c)) * c_star / sd_star, -np.inf)
+    t = np.where(np.isnan(t), 0.0, t)  # SD* = 0 and ĉ* = ĉ: no spread
+    t_lo, t_hi = (float(q) for q in np.quantile(t, [tail, 1.0 - tail], method="inverted_cdf"))
+    if not math.isfinite(t_lo):
+        upper = float(np.quantile(np.sqrt(np.clip(c_star, 0.0, None)), 1.0 - tail))
+        return 0.0, max(upper, value)
+    s = sd / c
+    lo = value * math.exp(-0.5 * t_hi * s)
+    hi = value * math.exp(-0.5 * t_lo * s)
+    return min(lo, value), max(hi, value)
+
+
+def with_allowance(value: float, low: float, high: float, allowance: float) -> tuple[float, float]:
+    """(low, high) widened by a relative model-error ``allowance``, in quadrature on a log scale.
+
+    Each end's log distance a = |ln(end/value)| becomes √(a² + ln²(1 + allowance)); an end
+    at 0 stays at 0.
+    """
+    if allowance <= 0 or value <= 0:
+        return low, high
+    extra = math.log1p(allowance) ** 2
+    lo = value * math.exp(-math.sqrt(math.log(value / low) ** 2 + extra)) if low > 0 else 0.0
+    hi = value * math.exp(math.sqrt(math.log(high / value) ** 2 + extra))
+    return lo, hi
+
+
+def n_model_allowance(c: dict[str, float], tau_min: float) -> float:
+    """N's relative model-error allowance: :data:`N_MODEL_ALLOWANCE` × ρ, with
+    ρ = (2 ln 2/π)·B²·τ_min/N² (c holds the squares; 0 when N or B is 0)."""
+    n2, b2 = c.get("N", 0.0), c.get("B", 0.0)
+    if n2 <= 0 or b2 <= 0:
+        return 0.0
+    return N_MODEL_ALLOWANCE * FLICKER * b2 * tau_min / n2
+
+
+def correlated_chi2(sigma2: np.ndarray, nu: np.ndarray, correlation: np.ndarray, replicas: int,
+                    rng: np.random.Generator) -> np.ndarray:
+    """Replicas (rows) of Allan-variance estimates at k τ: σ²·χ²_ν/ν marginals, joined by a
+    Gaussian copula of correlation ``correlation``.
+
+    z ~ N(0, R) (R's eigenvalues clipped at 0), u = Φ(z), σ̂²_i = σ²_i·F⁻¹_{χ²(ν_i)}(u_i)/ν_i:
+    each estimate has the χ² distribution of its equivalent degrees of freedom and the
+    pairs the correlation of the estimates (:func:`adev_correlation`).
+    """
+    from scipy.special import gammaincinv, ndtr
+
+    w, v = np.linalg.eigh(correlation)
+    root = v * np.sqrt(np.clip(w, 0.0, None))
+    z = rng.standard_normal((replicas, sigma2.size)) @ root.T
+    u = np.clip(ndtr(z), 1e-15, 1.0 - 1e-15)
+    return sigma2 * (2.0 * gammaincinv(nu / 2.0, u)) / nu  # χ²_ν quantile = 2·P⁻¹(ν/2, u)
+
+
+@dataclass(frozen=True)
+class Replicas:
+    """A parametric bootstrap of one fit: per replica (rows) and term (columns) ĉ* and SD*."""
+
+    names: tuple[str, ...]
+    c: np.ndarray
+    sd: np.ndarray
+
+    def column(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        i = self.names.index(name)
+        return self.c[:, i], self.sd[:, i]
+
+
+def bootstrap_replicas(tau: np.ndarray, m: np.ndarray, n_phase: int, names: Sequence[str],
+                       c: dict[str, float], correlation: np.ndarray, replicas: int,
+                       rng: np.random.Generator) -> Replicas:
+    """Refits of ``replicas`` Allan curves re-simulated from the fitted coefficients ``c``.
+
+    Each replica is a set of Allan-variance estimates at the fitted τ (:func:`correlated_chi2`
+    with σ² on the fitted curve, ν Greenhall's edf of its dominant term and R the
+    estimates' correlation, ``correlation``), fitted by the same weighted NNLS on the same
+    terms (the choice of Q is not redone), with the SD of each ĉ* by the fit's own
+    sandwich formula (with the same R).
+    """
+    A = design_matrix(tau, names)
+    values = np.array([c[n] for n in names])
+    sigma2 = A @ values
+    alpha = _dominant_alpha(tau, c)
+    nu = np.array([edf(int(a), int(mi), n_phase) for a, mi in zip(alpha, m, strict=True)])
+    draws = correlated_chi2(sigma2, nu, correlation, replicas, rng)
+    found, sds = [], []
+    for y in draws:
+        ci, model, alpha_i, _ = _iterate(A, tau, y, m, n_phase, names)
+        found.append(ci)
+        sds.append(_sds(A, model, alpha_i, m, n_phase, correlation, ci))
+    return Replicas(names=tuple(names), c=np.array(found), sd=np.array(sds))
 
 
 @dataclass(frozen=True)
@@ -695,8 +854,13 @@ class FitInputError(ValueError):
 
 
 def fit_curve(curve: AllanCurve, *, axis: str = "x", tau_min: float | None = None,
-              tau_max: float | None = None, overbound: bool = False) -> AllanFit:
-    """Fit Q, N, B, K to ``curve`` (see the module docstring for the method)."""
+              tau_max: float | None = None, overbound: bool = False,
+              replicas: int = BOOTSTRAP_REPLICAS, seed: int = BOOTSTRAP_SEED) -> AllanFit:
+    """Fit Q, N, B, K to ``curve`` (see the module docstring for the method).
+
+    ``replicas`` bootstrap replicas give the intervals (0: none, each interval is the value
+    alone); ``seed`` seeds them.
+    """
     used = np.ones(curve.tau.size, dtype=bool)
     if tau_min is not None:
         used &= curve.tau >= tau_min * (1 - 1e-9)
@@ -714,18 +878,35 @@ def fit_curve(curve: AllanCurve, *, axis: str = "x", tau_min: float | None = Non
     cq, sdq = full.c["Q"], full.sd["Q"]
     keep_q = cq > Q_SIGNIFICANCE * sdq and cq > 0
     result = full if keep_q else _weighted_nnls(tau, y, m, curve.n_phase, curve.tau0, ("N", "B", "K"))
+    boot = (bootstrap_replicas(tau, m, curve.n_phase, tuple(result.c), result.c,
+                               result.correlation, replicas, np.random.default_rng(seed))
+            if replicas > 0 else None)
+    allowance_n = n_model_allowance(result.c, float(tau[0]))
     coefficients: dict[str, Coefficient] = {}
     for name in COEFFICIENTS:
-        if name in result.c:
-            c, sd = result.c[name], result.sd[name]
-            nu = 2.0 * (c / sd) ** 2 if sd > 0 else math.inf
-            value = math.sqrt(c)
-            lo, hi = coefficient_interval(value, nu) if c > 0 else (0.0, math.sqrt(Q_SIGNIFICANCE * sd))
-            coefficients[name] = Coefficient(name, value, c, sd, nu, lo, hi)
-        else:  # Q not significant: its upper limit ĉ + 2 SD from the four-term fit
+        if name not in result.c:  # Q not significant: its upper limit ĉ + 2 SD from the four-term fit
             limit = math.sqrt(max(cq, 0.0) + Q_SIGNIFICANCE * sdq)
             coefficients[name] = Coefficient(name, 0.0, max(cq, 0.0), sdq, 0.0, 0.0, limit,
                                              fitted=False)
+            continue
+        c, sd = result.c[name], result.sd[name]
+        value = math.sqrt(c)
+        if c <= 0:  # fitted as 0 (the NNLS boundary): the upper limit ĉ + 2 SD
+            coefficients[name] = Coefficient(name, 0.0, 0.0, sd, 0.0, 0.0,
+                                             math.sqrt(Q_SIGNIFICANCE * sd))
+            continue
+        allowance = allowance_n if name == "N" else 0.0
+        sampling: tuple[float, float] | None = None
+        nu = math.inf
+        if boot is not None:
+            c_star, sd_star = boot.column(name)
+            sampling = studentized_interval(c, sd, c_star, sd_star)
+            spread = float(c_star.var())
+            nu = 2.0 * float(c_star.mean()) ** 2 / spread if spread > 0 else math.inf
+        lo, hi = with_allowance(value, *(sampling or (value, value)), allowance)
+        coefficients[name] = Coefficient(name, value, c, sd, nu, lo, hi, allowance=allowance,
+                                         replicas=replicas if boot is not None else 0,
+                                         sampling=sampling)
     alpha = _dominant_alpha(curve.tau, result.c)
     nu_all = np.array([edf(int(a), int(mi), curve.n_phase) for a, mi in zip(alpha, curve.m, strict=True)])
     low, high = point_interval(curve.adev, nu_all)
@@ -750,6 +931,11 @@ class _Solution:
     iterations: int
 
 
+_ALPHA_INDEX = np.zeros(5, dtype=np.int64)
+_ALPHA_INDEX[[2, 0, -1, -2]] = [0, 1, 2, 3]
+"""α (2, 0, −1, −2; negative ones index from the end) → its row in the edf table."""
+
+
 def _dominant_alpha(tau: np.ndarray, c: dict[str, float]) -> np.ndarray:
     names = [n for n in COEFFICIENTS if c.get(n, 0.0) > 0] or ["N"]
     parts = design_matrix(tau, names) * np.array([c.get(n, 0.0) for n in names])
@@ -759,38 +945,53 @@ def _dominant_alpha(tau: np.ndarray, c: dict[str, float]) -> np.ndarray:
 def _weighted_nnls(tau: np.ndarray, y: np.ndarray, m: np.ndarray, n_phase: int, tau0: float,
                    names: Sequence[str]) -> _Solution:
     """Weighted NNLS of σ̂² on ``names``, iterated to its fixed point; sandwich covariance."""
+    A = design_matrix(tau, names)
+    c, sigma2, alpha, iterations = _iterate(A, tau, y, m, n_phase, names)
+    values = {k: float(v) for k, v in zip(names, c, strict=True)}
+    R = adev_correlation(m, tau0, values)
+    sd = _sds(A, sigma2, alpha, m, n_phase, R, c)
+    return _Solution(c=values, sd={n: float(sd[i]) for i, n in enumerate(names)}, correlation=R,
+                     iterations=iterations)
+
+
+def _sds(A: np.ndarray, sigma2: np.ndarray, alpha: np.ndarray, m: np.ndarray, n_phase: int,
+         R: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """SD of each ĉ: the sandwich over the active terms (over all for a term fitted as 0)."""
+    nu = np.array([edf(int(a), int(mi), n_phase) for a, mi in zip(alpha, m, strict=True)])
+    X = A / (sigma2 * np.sqrt(2.0 / nu))[:, None]
+    cov = _sandwich(X, R, c > 0)
+    full = _sandwich(X, R, np.ones(c.size, dtype=bool)) if np.any(c <= 0) else cov
+    return np.sqrt(np.clip(np.where(c > 0, np.diag(cov), np.diag(full)), 0.0, None))
+
+
+def _iterate(A: np.ndarray, tau: np.ndarray, y: np.ndarray, m: np.ndarray, n_phase: int,
+             names: Sequence[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+    """The weighted NNLS fixed point: (ĉ, σ² on the fitted curve, α per τ, iterations)."""
     from scipy.optimize import nnls
 
-    A = design_matrix(tau, names)
     slope = np.gradient(np.log(y), np.log(tau))  # of σ²: -2 (Q), -1 (N), 0 (B), +1 (K)
     alpha = np.select([slope < -1.5, slope < -0.5, slope < 0.5], [2, 0, -1], -2)
+    table = {a: np.array([edf(a, int(mi), n_phase) for mi in m]) for a in (2, 0, -1, -2)}
+    codes = np.array([ALPHA[n] for n in names])
     sigma2 = y.copy()  # the first pass weighs by the measured points
     c = np.zeros(len(names))
     iterations = 0
     for iterations in range(1, MAX_ITERATIONS + 1):  # noqa: B007 - the count is reported
-        nu = np.array([edf(int(a), int(mi), n_phase) for a, mi in zip(alpha, m, strict=True)])
+        nu = np.choose(_ALPHA_INDEX[alpha], [table[a] for a in (2, 0, -1, -2)])
         sd = sigma2 * np.sqrt(2.0 / nu)
         X = A / sd[:, None]
-        norm = np.linalg.norm(X, axis=0)
+        norm = np.sqrt(np.einsum("ij,ij->j", X, X))
         solution, _ = nnls(X / norm, y / sd, maxiter=50 * len(names))
         c = solution / norm
-        model = A @ c
-        new_alpha = _dominant_alpha(tau, dict(zip(names, c, strict=True)))
-        converged = np.allclose(model, sigma2, rtol=1e-10, atol=0) and np.array_equal(new_alpha, alpha)
+        parts = A * c
+        model = parts.sum(axis=1)
+        new_alpha = codes[np.argmax(parts, axis=1)] if np.any(c > 0) else np.zeros_like(alpha)
+        converged = (bool(np.all(np.abs(model - sigma2) <= 1e-10 * np.abs(sigma2)))
+                     and np.array_equal(new_alpha, alpha))
         sigma2, alpha = np.maximum(model, 1e-300), new_alpha
         if converged:
             break
-    nu = np.array([edf(int(a), int(mi), n_phase) for a, mi in zip(alpha, m, strict=True)])
-    sd = sigma2 * np.sqrt(2.0 / nu)
-    values = {k: float(v) for k, v in zip(names, c, strict=True)}
-    R = adev_correlation(m, tau0, values)
-    X = A / sd[:, None]
-    cov = _sandwich(X, R, c > 0)
-    full = _sandwich(X, R, np.ones(len(names), dtype=bool))
-    sds = {n: float(math.sqrt(max(cov[i, i] if c[i] > 0 else full[i, i], 0.0)))
-           for i, n in enumerate(names)}
-    return _Solution(c={n: float(v) for n, v in values.items()}, sd=sds, correlation=R,
-                     iterations=iterations)
+    return c, sigma2, alpha, iterations
 
 
 def _sandwich(X: np.ndarray, R: np.ndarray, active: np.ndarray) -> np.ndarray:
@@ -1043,9 +1244,11 @@ def method_text(analysis: AllanAnalysis) -> str:
             f"of the record; Greenhall's edf per tau for the dominant noise type; weighted NNLS "
             f"of sigma^2 = 3Q^2/tau^2 + N^2/tau + (2 ln2/pi) B^2 + K^2 tau/3 (IEEE Std 952-1997 "
             f"Annex C), weights 1/SD of each sigma^2 from its edf on the fitted curve. Intervals: "
-            f"68.3 % chi-square intervals from the fit's covariance (weighted least-squares "
-            f"sandwich with the correlation of the ADEV estimates between tau), nu = "
-            f"2 (c/SD)^2 per coefficient.")
+            f"68.3 %, from a parametric bootstrap: {BOOTSTRAP_REPLICAS} Allan curves re-simulated "
+            f"from the fitted coefficients (chi-square estimates of Greenhall's edf, correlated "
+            f"between tau as the fitted noise makes them), refitted, bootstrap-t on log c; N's "
+            f"interval widened by a model-error allowance, the flicker floor's share of sigma^2 "
+            f"at the shortest tau relative to the white term's.")
 
 
 def _provenance(analysis: AllanAnalysis, fit: AllanFit) -> str:
@@ -1053,6 +1256,44 @@ def _provenance(analysis: AllanAnalysis, fit: AllanFit) -> str:
     return (f"tau {_seconds(lo)} to {_seconds(hi)} ({fit.n_used} octave points), record "
             f"{_duration(analysis.record_s)} ({analysis.log.n_samples} samples at "
             f"{analysis.rate_hz:g} Hz)")
+
+
+def _g_up(value: float, digits: int = 4) -> float:
+    """``value`` rounded *up* to ``digits`` significant figures (a limit is never understated)."""
+    rounded = _g(value, digits)
+    if rounded >= value or value <= 0:
+        return rounded
+    return _g(rounded + 10.0 ** (math.floor(math.log10(value)) - digits + 1), digits)
+
+
+def _limit_entry(analysis: AllanAnalysis, name: str) -> dict[str, Any] | None:
+    """The datasheet entry of a coefficient every axis fits as 0: its upper limit as a bound.
+
+    The largest upper limit √(ĉ + 2 SD) over the axes (ĉ = 0 at the fit's boundary, SD
+    from the fit's covariance), ``statistic: limit``: budgets read it as a uniform bound
+    (1σ = limit/√3), not as 0. None when no axis gives a positive, finite limit.
+    """
+    q = analysis.sensor.quantities[name]
+    axis, fit = max(analysis.fits.items(), key=lambda item: item[1].coefficients[name].high)
+    coef = fit.coefficients[name]
+    if not (coef.high > 0 and math.isfinite(coef.high)):
+        return None
+    limit = _g_up(analysis.in_unit(name, coef.high))
+    several = len(analysis.fits) > 1
+    which = f"axis {axis}" + (f", the largest of {', '.join(analysis.fits)}" if several else "")
+    derate = f"; overbound: the fit x {fit.overbound:.4g}" if fit.overbound > 1 else ""
+    entry: dict[str, Any] = {"value": limit, "unit": q.unit, "statistic": "limit"}
+    if q.kind:
+        entry["kind"] = q.kind
+    entry["as_published"] = (f"{name} < {_fmt(limit)} {q.unit} (not detected: fitted as 0; upper "
+                             f"limit sqrt(c + 2 SD) of c = {name}^2), from the Allan deviation of "
+                             f"{Path(analysis.log.file).name} ({which})")
+    entry["assumption"] = (f"statistic: limit, an upper limit (IEEE 952 Annex C, weighted NNLS: "
+                           f"{name} at the boundary c = 0; the limit is c + 2 SD with the SD of c "
+                           f"from the fit's covariance); a budget reads it as a bound, uniform "
+                           f"within +-limit (1 sigma = limit/sqrt(3)), not as 0; "
+                           f"{_provenance(analysis, fit)}{derate}")
+    return entry
 
 
 def datasheet_document(analysis: AllanAnalysis, meta: DatasheetMeta | None = None,
@@ -1073,8 +1314,19 @@ def datasheet_document(analysis: AllanAnalysis, meta: DatasheetMeta | None = Non
         if worst is None:
             limits = ", ".join(f"{a}: < {_fmt(analysis.in_unit(name, f.coefficients[name].high), 3)}"
                                for a, f in analysis.fits.items())
-            notes.append(f"{q.name}: not detected ({'not significant' if name == 'Q' else 'fitted as 0'}; "
-                         f"upper limit (c + 2 SD) {limits} {q.unit}); left out")
+            bound = None if name == "Q" else _limit_entry(analysis, name)
+            if bound is None:
+                why = "not significant" if name == "Q" else "fitted as 0"
+                notes.append(f"{q.name}: not detected ({why}; upper limit (c + 2 SD) {limits} "
+                             f"{q.unit}); left out")
+            elif q.term is None:
+                other.append({"name": q.name, "as_published": bound["as_published"],
+                              "value": bound["value"], "unit": q.unit,
+                              "note": f"{bound['assumption']}; no such term in the model"})
+            else:
+                values[q.term.split(".", 1)[1]] = bound
+                notes.append(f"{q.name}: not detected (fitted as 0); its upper limit ({limits} "
+                             f"{q.unit}) is stated as a bound, statistic: limit")
             continue
         axis, coef = worst
         fit = analysis.fits[axis]
@@ -1088,8 +1340,13 @@ def datasheet_document(analysis: AllanAnalysis, meta: DatasheetMeta | None = Non
                      f"({which})")
         weak = "" if coef.significant else (f"; not significant ({name}^2 below 2 SD of its fit: "
                                              f"the interval is the information)")
-        assumption = (f"statistic: fitted (IEEE 952 Annex C, weighted NNLS); 68.3 % interval from "
-                      f"the fit's covariance; {_provenance(analysis, fit)}{derate}{weak}")
+        allowance = (f", widened by a model-error allowance of {coef.allowance:.2%} (the flicker "
+                     f"floor's share of sigma^2 at the shortest tau relative to the white term's)"
+                     if coef.allowance > 0 else "")
+        assumption = (f"statistic: fitted (IEEE 952 Annex C, weighted NNLS); 68.3 % interval from a "
+                      f"parametric bootstrap ({coef.replicas} Allan curves re-simulated from the fit "
+                      f"and refitted, bootstrap-t){allowance}; {_provenance(analysis, fit)}{derate}"
+                      f"{weak}")
         entry: dict[str, Any] = {"value": _g(value), "unit": q.unit, "statistic": "fitted"}
         if q.kind:
             entry["kind"] = q.kind
