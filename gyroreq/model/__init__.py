@@ -8,8 +8,6 @@ from __future__ import annotations
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
-import numpy as np
-
 from gyroreq.model.operating_point import (
     ModelDomainError,
     ModelOptions,
@@ -19,6 +17,8 @@ from gyroreq.model.operating_point import (
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
+
+    import numpy as np
 
 __all__ = ["ModelDomainError", "ModelOptions", "OperatingPoint", "estimator", "sensitivities",
            "sensitivities_over_latitude", "sensitivities_over_time"]
@@ -44,6 +44,8 @@ def sensitivities_over_time(op: OperatingPoint, options: ModelOptions,
     :func:`gyroreq.model.paper.sensitivities_over_time`).
     """
     if options.form == "paper":
+        import numpy as np
+
         from gyroreq.model import paper
 
         return paper.sensitivities_over_time(op, options, np.asarray(times, dtype=float))
@@ -64,6 +66,8 @@ def sensitivities_over_latitude(op: OperatingPoint, options: ModelOptions,
     :func:`gyroreq.model.strict.sensitivities_over_latitude`; ``paper``: one by one).
     """
     if options.form == "paper":
+        import numpy as np
+
         lats = np.asarray(latitudes, dtype=float).reshape(-1)
         gs = np.full(len(lats), op.gravity) if gravities is None else np.asarray(gravities, float)
         if gs.shape != lats.shape:
