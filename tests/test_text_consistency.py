@@ -284,6 +284,8 @@ def modes() -> list[Mode]:
         Mode("cyclone4.yaml", sensors="honeywell-hg1700.yaml", as_written=False),
         Mode("fog45.yaml"),
         *(Mode("fog45.yaml", sensors=sheet.name, as_written=False) for sheet in DATASHEETS),
+        Mode("fog45.yaml", ("requirement.combine=sum",), sensors="honeywell-hg1700.yaml",
+             as_written=False),
     ]
     return out
 
@@ -374,15 +376,16 @@ def test_the_conventions_are_read(lang, prose, columns, marks):
     (Mode("balanced.yaml"), ["delta_a_bound"], set()),
     (Mode("cyclone4.yaml"), ["delta_a_sigma", "delta_a_bound"], set()),
     (Mode("balanced.yaml", ("requirement.statistic=bound",)), ["delta_a_sigma"], set()),
-    (Mode("fog45.yaml", sensors="honeywell-hg1700.yaml"), ["delta_a_bound", "delta_a_exact"], {"†"}),
-    (Mode("fog45.yaml", sensors="xsens-mti-300.yaml"), ["delta_a_bound", "delta_a_exact"],
-     {"⚠", "†"}),
+    (Mode("fog45.yaml", ("requirement.combine=sum",), sensors="honeywell-hg1700.yaml"),
+     ["delta_a_bound", "delta_a_exact"], {"†"}),
+    (Mode("fog45.yaml", sensors="xsens-mti-300.yaml"), ["delta_a_bound"], {"⚠", "†"}),
 ], ids=lambda x: x.id if isinstance(x, Mode) else None)
 def test_the_modes_reach_every_sentence(mode, columns, marks, user_specs):
     """The check above is not empty: the Markdown of these modes names these columns (by their
-    headers, in every language) and marks. With the HG1700 first order fails on the total
-    alone (7.10° > 5°), so no row is marked ⚠; the MTi-300's in-run bias is itself 13 % off.
-    A datasheet's values are marked † (where the values come from)."""
+    headers, in every language) and marks. With the HG1700 and a linear-sum requirement first
+    order fails on the worst-sign total alone (7.10° > 5°), so no row is marked ⚠; the
+    MTi-300's units are 38 % undetermined (gyrocompassing impossible: no azimuth column) and
+    its in-run bias is itself 13 % off (marked ⚠). A datasheet's values are marked †."""
     document = document_of(mode, user_specs)
     for lang in LANGUAGES:
         tr = Translator(lang)
