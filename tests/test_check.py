@@ -211,11 +211,31 @@ def test_candidates_must_meet(tmp_path, capsys):
     data["check"] = {"candidates_must_meet": True,
                      "skip": {"balance": "no sensor values in this spec",
                               "requirement": "no sensor values in this spec"}}
-    data["candidates"] = [str(datasheets / "honeywell-hg9900.yaml")]
+    # the HG9900's sheet states 5 of the 11 terms: complete it with small values
+    sheet = yaml.safe_load((datasheets / "honeywell-hg9900.yaml").read_text())
+    extra = {"gyro": {"in_run_bias": "0.001 deg/h", "misalignment": "5 arcsec",
+                      "quantization": "0.1 arcsec"},
+             "accel": {"in_run_bias": "5 ug", "misalignment": "5 arcsec",
+                       "quantization": "1e-5 m/s"}}
+    for group, terms in extra.items():
+        for term, text in terms.items():
+            value, unit = text.split(" ")
+            kind = {"in_run_bias": "ieee_b", "quantization": "pulse_value"}.get(term)
+            sheet["sensors"][group][term] = {"value": float(value), "unit": unit, "sigma": 1,
+                                             "as_published": f"{term}: {text} (test value)",
+                                             **({"kind": kind} if kind else {})}
+    complete = tmp_path / "hg9900-complete.yaml"
+    complete.write_text(yaml.safe_dump(sheet))
+    data["candidates"] = [str(complete)]
     passing = tmp_path / "nav.yaml"
     passing.write_text(yaml.safe_dump(data))
     assert run(capsys, str(passing))[0] == 0
-    data["candidates"].append(str(datasheets / "sensonor-stim300.yaml"))
+    data["candidates"] = [str(datasheets / "honeywell-hg9900.yaml")]
+    partial = tmp_path / "partial.yaml"
+    partial.write_text(yaml.safe_dump(data))
+    code, out = run(capsys, str(partial))
+    assert code == 1 and "met (partial)" in out and "gyro.in_run_bias" in out
+    data["candidates"] = [str(complete), str(datasheets / "sensonor-stim300.yaml")]
     failing = tmp_path / "mixed.yaml"
     failing.write_text(yaml.safe_dump(data))
     code, out = run(capsys, str(failing))

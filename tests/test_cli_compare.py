@@ -34,7 +34,10 @@ def run_json(capsys, *args: str) -> tuple[int, dict]:
 
 def test_example_spec_json_contract(capsys):
     code, doc = run_json(capsys, str(EXAMPLE))
-    assert code == 0  # the HG9900 meets the requirement
+    assert code == 1  # the HG9900 meets the requirement only on the terms its datasheet states
+    assert doc["summary"]["met"] == 0 and doc["summary"]["met_partial"] == 1
+    best = doc["candidates"][0]
+    assert best["met"] and best["verdict"] == "met (partial)" and best["missing_terms"]
     assert doc["kind"] == "compare"
     cands = doc["candidates"]
     assert len(cands) == len(list(SHEETS.glob("*.yaml"))) + 1
@@ -102,7 +105,7 @@ def test_gyro_and_accel_from_two_datasheets(capsys):
 @pytest.mark.parametrize("fmt", ["md", "html", "tex", "csv", "json"])
 def test_every_format_renders_to_a_file(tmp_path, capsys, fmt):
     out = tmp_path / f"compare.{fmt}"
-    assert main(["compare", str(EXAMPLE), "-o", str(out)]) == 0
+    assert main(["compare", str(EXAMPLE), "-o", str(out)]) == 1  # HG9900: met (partial)
     text = out.read_text(encoding="utf-8")
     assert "HG9900" in text
     if fmt == "csv":

@@ -41,7 +41,7 @@ def document() -> dict:
 
 def compare_cli(tmp_path, capsys, *args: str, suffix: str = "md") -> str:
     out = tmp_path / f"compare.{suffix}"
-    assert main(["compare", str(EXAMPLE), *args, "-o", str(out)]) == 0
+    assert main(["compare", str(EXAMPLE), *args, "-o", str(out)]) == 1  # HG9900: met (partial)
     capsys.readouterr()
     return out.read_text(encoding="utf-8")
 
@@ -212,7 +212,7 @@ def test_html_escapes_hostile_names(tmp_path, capsys):
     spec = tmp_path / "hostile.yaml"
     spec.write_text(yaml.safe_dump(data), encoding="utf-8")
     out = tmp_path / "c.html"
-    assert main(["compare", str(spec), "-o", str(out)]) == 0
+    assert main(["compare", str(spec), "-o", str(out)]) == 1  # HG9900: met (partial)
     html = out.read_text(encoding="utf-8")
     assert "<script>" not in html and "&lt;script&gt;alert(1)&lt;/script&gt;" in html
 
@@ -272,7 +272,8 @@ def test_tex_fragment_is_one_booktabs_table(tmp_path, capsys):
 @pytest.mark.parametrize("lang", ["en", "ru", "uk"])
 def test_standalone_tex_compiles(tmp_path, capsys, lang):
     target = tmp_path / "compare.tex"
-    assert main(["compare", str(EXAMPLE), "-o", str(target), "--standalone", "--lang", lang]) == 0
+    # exit 1: the HG9900 meets 3′ only on the terms its datasheet states (met (partial))
+    assert main(["compare", str(EXAMPLE), "-o", str(target), "--standalone", "--lang", lang]) == 1
     capsys.readouterr()
     tex = target.read_text(encoding="utf-8")
     # one section and one per-term table per candidate; the ranking is a longtable (it may

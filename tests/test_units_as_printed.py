@@ -91,7 +91,7 @@ def test_example_writes_a_spec_whose_candidates_come_from_the_bundled_catalogue(
     assert main(["example", "compare-45N", "-o", str(out)]) == 0
     text = out.read_text()
     assert "catalogue:*" in text and "datasheets/" not in text.split("candidates:")[1]
-    assert main(["compare", str(out), "--format", "json"]) == 0
+    assert main(["compare", str(out), "--format", "json"]) == 1  # HG9900: met (partial)
     doc = json.loads(capsys.readouterr().out)
     from gyroreq.inputs.catalogue import catalogue_paths
 

@@ -165,7 +165,12 @@ def _check_candidates(spec: Any, settings: CheckSettings, report_file: str | Non
 
     findings = []
     for cand in compare_spec_candidates(spec):
-        if not cand.met:
+        if cand.met and cand.missing_terms:
+            findings.append(Finding(spec.file, cand.line, "candidates",
+                                    f"candidate {cand.name} meets the requirement only on the terms "
+                                    f"its datasheets state (met (partial)): "
+                                    f"{', '.join(cand.missing_terms)} not given"))
+        elif not cand.met:
             findings.append(Finding(spec.file, cand.line, "candidates",
                                     f"candidate {cand.name} gives {format_number(cand.total_arcmin)}′: "
                                     f"misses the requirement by {format_number(-cand.margin_arcmin)}′ "

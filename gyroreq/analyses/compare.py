@@ -434,6 +434,11 @@ class CandidateResult:
         """Met on the assessed terms (see :attr:`missing_terms`) in every scenario."""
         return self.met_in(self.binding)
 
+    @property
+    def fully_met(self) -> bool:
+        """Met on every term: met, and no term left without a value (a partial meet is not)."""
+        return self.met and not self.missing_terms
+
     def met_in(self, k: int) -> bool:
         """Met on the assessed terms in scenario ``k`` (never when gyrocompassing is impossible)."""
         return not self.impossible and bool(self.totals[k] <= self.target * (1 + 1e-12))
@@ -510,7 +515,9 @@ class CompareResult:
 
     @property
     def any_met(self) -> bool:
-        return any(c.met for c in self.candidates)
+        """Some candidate meets the requirement on every term (:attr:`CandidateResult.fully_met`):
+        a meet on the assessed terms alone (``met (partial)``) is not enough."""
+        return any(c.fully_met for c in self.candidates)
 
 
 # --------------------------------------------------------------------------- use case

@@ -22,7 +22,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                     "spec's operating point and scenarios: per-term error, total, verdict, "
                     "margin, dominant term, readiness time, terms exceeding the balanced "
                     "tolerances, terms not assessed. Ranked by margin. Exit 0 if some "
-                    "candidate meets the requirement, 1 if none does, 2 on invalid input, "
+                    "candidate meets the requirement on every term, 1 if none does (a candidate "
+                    "whose datasheets leave terms without a value meets it only in part: met "
+                    "(partial)), 2 on invalid input, "
                     "3 if the spec's allocation is infeasible (as gyroreq report).")
     p.add_argument("spec", metavar="SPEC", help="YAML spec file with a requirement (- for standard input)")
     p.add_argument("datasheets", metavar="DATASHEET", nargs="*",

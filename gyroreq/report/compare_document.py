@@ -75,7 +75,8 @@ def compare_document(result: CompareResult) -> dict[str, Any]:
         },
         "summary": {
             "candidates": len(result.candidates),
-            "met": sum(c.met for c in result.candidates),
+            "met": sum(c.fully_met for c in result.candidates),
+            "met_partial": sum(c.met and not c.fully_met for c in result.candidates),
             "best": result.candidates[0].name if result.candidates else None,
         },
         "candidates": [_candidate(c, rank, result) for rank, c in

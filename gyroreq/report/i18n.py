@@ -644,6 +644,7 @@ _COMPARE_MESSAGES: dict[str, dict[str, str]] = {
         "compare_title": "Datasheet comparison",
         "unit_s": "s",
         "compare_summary": "{met} of {total} candidates meet it.",
+        "compare_summary_partial": "{met} of {total} candidates meet it on every term; {partial} more only on the terms their datasheets state (partial).",
         "compare_best": "Best: {name}.",
         "compare_level_note": "Every datasheet value is converted to {level} before it is combined; "
                               "ΔA is the first-order azimuth error of each term alone.",
@@ -701,6 +702,7 @@ _COMPARE_MESSAGES: dict[str, dict[str, str]] = {
         "compare_title": "Сравнение датчиков по техническим описаниям",
         "unit_s": "с",
         "compare_summary": "Требованию удовлетворяют {met} из {total} кандидатов.",
+        "compare_summary_partial": "Требованию по всем погрешностям удовлетворяют {met} из {total} кандидатов; ещё {partial} — только по погрешностям, указанным в их паспортах (частично).",
         "compare_best": "Лучший: {name}.",
         "compare_level_note": "Каждое значение из описания перед сложением приводится к уровню "
                               "{level}; ΔA — ошибка азимута первого порядка от каждой погрешности "
@@ -759,6 +761,7 @@ _COMPARE_MESSAGES: dict[str, dict[str, str]] = {
         "compare_title": "Порівняння датчиків за технічними описами",
         "unit_s": "с",
         "compare_summary": "Вимогу задовольняють {met} з {total} кандидатів.",
+        "compare_summary_partial": "Вимогу за всіма похибками задовольняють {met} з {total} кандидатів; ще {partial} — лише за похибками, вказаними в їхніх паспортах (частково).",
         "compare_best": "Найкращий: {name}.",
         "compare_level_note": "Кожне значення з опису перед додаванням зводиться до рівня {level}; "
                               "ΔA — похибка азимута першого порядку від кожної похибки окремо.",

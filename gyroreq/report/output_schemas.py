@@ -713,7 +713,9 @@ def _compare_schema() -> Schema:
         }, description="the spec's balanced tolerances"),
         "summary": _object({
             "candidates": _integer(minimum=0),
-            "met": _integer("candidates that meet the requirement", minimum=0),
+            "met": _integer("candidates that meet the requirement on every term", minimum=0),
+            "met_partial": _integer("candidates that meet it only on the terms their datasheets "
+                                    "state (met (partial))", minimum=0),
             "best": _string("the first-ranked candidate (null: none)", null=True),
         }),
         "candidates": _array(_candidate(), "ranked by margin"),
