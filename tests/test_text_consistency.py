@@ -375,9 +375,12 @@ def test_the_conventions_are_read(lang, prose, columns, marks):
 @pytest.mark.parametrize(("mode", "columns", "marks"), [
     (Mode("balanced.yaml"), ["delta_a_bound"], set()),
     (Mode("cyclone4.yaml"), ["delta_a_sigma", "delta_a_bound"], set()),
-    (Mode("balanced.yaml", ("requirement.statistic=bound",)), ["delta_a_sigma"], set()),
+    # balanced.yaml combines by RSS: it overrides the bound's linear sum, so both readings
+    # are other than the judged one
+    (Mode("balanced.yaml", ("requirement.statistic=bound",)), ["delta_a_sigma", "delta_a_bound"],
+     set()),
     (Mode("fog45.yaml", ("requirement.combine=sum",), sensors="honeywell-hg1700.yaml"),
-     ["delta_a_bound", "delta_a_exact"], {"†"}),
+     ["delta_a_sigma", "delta_a_bound", "delta_a_exact"], {"†"}),
     (Mode("fog45.yaml", sensors="xsens-mti-300.yaml"), ["delta_a_bound"], {"⚠", "†"}),
 ], ids=lambda x: x.id if isinstance(x, Mode) else None)
 def test_the_modes_reach_every_sentence(mode, columns, marks, user_specs):

@@ -261,13 +261,17 @@ def reading_options(options: ModelOptions, statistic: str) -> ModelOptions:
 
 
 def overrides(spec: Spec) -> tuple[str, ...]:
-    """``model.axes`` / ``model.quantization`` as given where they differ from the judged reading's."""
+    """``model.axes`` / ``model.quantization`` as given, and the requirement's ``combine``,
+    where they differ from the judged reading's rules (a bound's totals are a linear sum: a
+    requirement that combines by RSS overrides that, and the report must say so)."""
     reading = READINGS[spec.requirement.statistic if spec.requirement else "sigma"]
     model = spec.raw.get("model", {}) or {}
     out = []
     for key, default in (("axes", reading.axes), ("quantization", reading.quantization)):
         if key in model and model[key] != default:
             out.append(f"model.{key}: {model[key]}")
+    if spec.requirement is not None and spec.requirement.combine != reading.combine:
+        out.append(f"requirement.combine: {spec.requirement.combine}")
     return tuple(out)
 
 
