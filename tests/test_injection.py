@@ -19,7 +19,7 @@ from conftest import ROOT, datasheet_with, one_line
 from test_spec import FULL, write
 
 from gyroreq.cli import main
-from gyroreq.report import render
+from gyroreq.report import render, sandbox
 
 SPEC = ROOT / "specs" / "cyclone4.yaml"
 BALANCED = ROOT / "specs" / "balanced.yaml"
@@ -107,7 +107,7 @@ def _run_template(tmp_path: Path, capsys: pytest.CaptureFixture[str], body: str)
 def test_template_time_limit_stops_a_loop(tmp_path, capsys, monkeypatch, body):
     """Before: a template looping 10¹⁰ times ran for hours. After: it stops at the time
     limit (here 1 s) with one line naming the template and its line, exit 2, no file."""
-    monkeypatch.setattr(render, "TEMPLATE_TIME_LIMIT_S", 1.0)
+    monkeypatch.setattr(sandbox, "TEMPLATE_TIME_LIMIT_S", 1.0)
     code, line, elapsed = _run_template(tmp_path, capsys, body)
     assert code == 2 and elapsed < 6
     assert line.startswith(f"gyroreq: {tmp_path / 'mine.md.j2'}:2: template error: took over 1 s")
@@ -118,7 +118,7 @@ def test_template_time_limit_without_the_watchdog(tmp_path, capsys, monkeypatch)
     call, filter, operator and write: the loops calling ``range`` stop."""
     import ctypes
 
-    monkeypatch.setattr(render, "TEMPLATE_TIME_LIMIT_S", 1.0)
+    monkeypatch.setattr(sandbox, "TEMPLATE_TIME_LIMIT_S", 1.0)
     monkeypatch.delattr(ctypes, "pythonapi")
     code, line, elapsed = _run_template(
         tmp_path, capsys, "{% for i in range(100000) %}{% for j in range(100000) %}{% endfor %}"
@@ -163,7 +163,7 @@ def test_template_size_limit_refuses_a_huge_value_before_building_it(tmp_path, c
 def test_template_output_limit_stops_nested_loops(tmp_path, capsys, monkeypatch, body):
     """Before: nested loops wrote without end, into the output or a macro's buffer. After:
     the writes are counted (here up to 10⁶ characters): one line, exit 2, no file."""
-    monkeypatch.setattr(render, "TEMPLATE_OUTPUT_LIMIT", 1_000_000)
+    monkeypatch.setattr(sandbox, "TEMPLATE_OUTPUT_LIMIT", 1_000_000)
     code, line, elapsed = _run_template(tmp_path, capsys, body)
     assert code == 2 and elapsed < 10
     assert line.startswith(f"gyroreq: {tmp_path / 'mine.md.j2'}:2: template error: ")

@@ -288,12 +288,13 @@ def render_or_fail(document: dict[str, Any], fmt: str, **options: Any) -> str:
     sandbox violations, missing includes and the exceptions its expressions raise
     (``1/0``, ``1 + "a"``) are one line naming the template and its line. So is going over
     a limit of the sandbox (its time, its output, the size of a value it builds: see
-    :data:`gyroreq.report.render.TEMPLATE_TIME_LIMIT_S`), the line where known. An exception
+    :data:`gyroreq.report.sandbox.TEMPLATE_TIME_LIMIT_S`), the line where known. An exception
     raised outside the template's own frames is not the template's: it propagates.
     """
     import jinja2
 
-    from gyroreq.report.render import TemplateLimitError, render
+    from gyroreq.report.render import render
+    from gyroreq.report.sandbox import TemplateLimitError
 
     template = options.get("template")
     if template is None:
