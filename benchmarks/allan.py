@@ -38,6 +38,7 @@ print(rc, f"{wall:.3f}", peak)
 PHASES = """
 import resource, sys, time
 from gyroreq.analyses import allan
+from gyroreq.report.allan_page import render_allan_page
 allan.require_allantools()
 t = {}
 t0 = time.perf_counter()
@@ -56,7 +57,7 @@ document = allan.datasheet_document(analysis)
 allan.datasheet_text(document)
 t["datasheet"] = time.perf_counter() - t0
 t0 = time.perf_counter()
-allan.html_page(analysis, document)
+render_allan_page(allan.page_result(analysis, document))
 t["html+svg"] = time.perf_counter() - t0
 peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 print(" ".join(f"{k} {v:.2f} s," for k, v in t.items()), f"peak RSS {peak:.0f} MiB;",

@@ -408,7 +408,7 @@ def test_mask_not_met_is_one_line_exit_1_and_in_the_datasheet(tmp_path, capsys):
     assert loaded.verdict == "not_met" and loaded.fitted == walk
     assert loaded.tolerance_si == pytest.approx(tol["N"] * ARW, rel=1e-3)
     page = (tmp_path / "noisy.html").read_text(encoding="utf-8")
-    assert html.escape(record["statement"]) in page
+    assert record["statement"] in html.unescape(page)
 
 
 def test_mask_met_is_exit_0(tmp_path, capsys):
@@ -739,3 +739,97 @@ def test_the_allan_examples_run(tmp_path, monkeypatch, capsys):
             assert code == 0, err
         if "-o" in argv:
             assert load_datasheet(tmp_path / argv[argv.index("-o") + 1]).kind == "gyro"
+
+
+# --------------------------------------------------------------------------- the page's languages
+
+def _page_numbers(page: str) -> list[float]:
+    """Every number a reader sees on the page (the SVG, the log's checksum and the prose of the
+    method and the datasheet's notes left out), in either convention:
+    ``0,227`` and ``2,79·10⁴`` (ru/uk) read as ``0.227`` and ``2.79e+04``."""
+    page = re.sub(r'<p class="small">.*?</p>', " ", page, flags=re.S)  # method, notes: prose
+    page = re.sub(r"\b(?:sha256|SHA-256) [0-9a-f]+", " ", page)
+    text = html.unescape(re.sub(r"<[^>]+>", " ", re.sub(r"<(svg|style)\b.*?</\1>", " ", page,
+                                                          flags=re.S)))
+    supers = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
+    text = re.sub(r"·10([⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)", lambda m: "e" + m.group(1).translate(supers), text)
+    text = text.replace("\u202f", "").replace("−", "-")
+    text = re.sub(r"(\d),(\d)", r"\1.\2", text)
+    return [float(n) for n in re.findall(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?", text)]
+
+
+@pytest.fixture(scope="module")
+def page_log(tmp_path_factory) -> Path:
+    """A fixed log: white rate noise (per-sample SD 0.01 deg/s) plus a random walk, seed 7."""
+    rng = np.random.default_rng(7)
+    n = 2**14
+    rate = rng.normal(0, 0.01, n) + np.cumsum(rng.normal(0, 1e-5, n))
+    path = tmp_path_factory.mktemp("page") / "fixed.csv"
+    np.savetxt(path, rate[:, None], header="gyro_x [deg/s]", comments="")
+    return path
+
+
+@pytest.fixture(scope="module")
+def pages(page_log) -> dict[str, str]:
+    if not HAVE_ALLANTOOLS:
+        pytest.skip("allantools is not installed (the 'allan' extra)")
+    out = {}
+    for lang in ("en", "ru", "uk"):
+        page = page_log.parent / f"page-{lang}.html"
+        rc = main(["allan", str(page_log), "--rate", "10", "--vendor", "Zzz", "--model", "Zzz",
+                   "-o", str(page_log.parent / f"sheet-{lang}.yaml"), "--html", str(page),
+                   "--date", "2024-01-02", "--lang", lang, "--mask", str(BALANCED)])
+        assert rc == 1  # a 0.6 deg/sqrt(h) gyro against navigation-grade tolerances
+        out[lang] = page.read_text(encoding="utf-8")
+    return out
+
+
+@pytest.mark.parametrize("lang", ["ru", "uk"])
+def test_page_in_ru_uk_has_no_english(pages, page_log, lang):
+    """The page's wording (templates/allan.html.j2, gyroreq/report/i18n.py) is all in the
+    page's language: nothing is left in English but the data (the log's and the spec's names,
+    the vendor and model given) and what tests/test_locale.py allows everywhere."""
+    from test_locale import english_words, visible_text
+
+    page = pages[lang]
+    assert f'<html lang="{lang}">' in page
+    text = visible_text(page.replace(str(page_log), " ").replace(page_log.name, " ")
+                        .replace("Zzz", " "), "html")
+    assert english_words(text) == []
+
+
+@pytest.mark.parametrize("lang", ["ru", "uk"])
+def test_page_in_ru_uk_has_the_english_page_numbers(pages, lang):
+    """Translating the page changes its wording, not one number (their order included)."""
+    assert _page_numbers(pages[lang]) == _page_numbers(pages["en"])
+
+
+def test_page_numbers_are_the_fit_s(pages, page_log):
+    """The coefficients' cells: each fitted value and its 68.3 % interval in the datasheet's
+    unit, 4 significant digits, as the fit computed them (a fit of the same log here)."""
+    analysis = analyse_log(page_log, 10.0)
+    fit = analysis.fits["x"]
+    row = re.compile(r"<tr><td>x</td><td>([^<]*)</td><td>[^<]*</td>(.*?)</tr>", re.S)
+    cells = {name: body for name, body in row.findall(pages["en"])}
+    shown = 0
+    for name, coef in fit.coefficients.items():
+        q = analysis.sensor.quantities[name]
+        body = cells[q.name]
+        if coef.present:
+            value, low, high = (analysis.in_unit(name, v) for v in (coef.value, coef.low, coef.high))
+            assert f"<td>{value:.4g}" in body and f"<td>{low:.4g} – {high:.4g}</td>" in body
+            shown += 1
+        else:
+            assert f"&lt; {analysis.in_unit(name, coef.high):.3g}" in body
+    assert shown >= 2  # N and K at least: the test reads real cells
+
+
+def test_coefficient_names_are_one_fact():
+    """The page's English names of the coefficients are the datasheet's (``Quantity.name``)."""
+    from gyroreq.analyses.allan import SENSORS
+    from gyroreq.report.i18n import Translator
+
+    tr = Translator()
+    for group, family in SENSORS.items():
+        for name, q in family.quantities.items():
+            assert tr(f"allan_name_{group}_{name}") == q.name

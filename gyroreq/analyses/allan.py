@@ -60,7 +60,6 @@ from __future__ import annotations
 
 import datetime
 import hashlib
-import html
 import math
 import os
 import re
@@ -1151,6 +1150,30 @@ def log_unit(log: Log, unit: str | None, family: Sensor, kind: str) -> tuple[str
 
 # --------------------------------------------------------------------------- the mask
 
+class Remark(str):
+    """A sentence about the mask: its English text (a ``str``, as the datasheet writes it) with
+    its message key and fields (:mod:`gyroreq.report.i18n`), so that :func:`mask_notes`
+    writes it in any language. A field ``name`` is itself a message key (a coefficient's name)."""
+
+    key: str
+    fields: dict[str, str]
+
+    def __new__(cls, key: str, **fields: str) -> Remark:
+        from gyroreq.report.i18n import Translator
+
+        self = super().__new__(cls, _remark_text(Translator(), key, fields))
+        self.key, self.fields = key, fields
+        return self
+
+    def text(self, tr: Any) -> str:
+        """The sentence in ``tr``'s language."""
+        return _remark_text(tr, self.key, self.fields)
+
+
+def _remark_text(tr: Any, key: str, fields: dict[str, str]) -> str:
+    return tr(key, **{k: tr(v) if k == "name" else v for k, v in fields.items()})
+
+
 @dataclass(frozen=True)
 class AllanMask:
     """The ADEV of a process at a spec's allocated tolerances (1σ, SI): N, B, K."""
@@ -1161,7 +1184,7 @@ class AllanMask:
     """The requirement's level k: tolerances at kσ are divided by k."""
     values: dict[str, float]
     """Coefficient → 1σ tolerance (SI) for the terms the allocation bounds."""
-    remarks: list[str] = field(default_factory=list)
+    remarks: list[Remark] = field(default_factory=list)
 
     def adev(self, tau: np.ndarray) -> np.ndarray:
         return np.sqrt(allan_variance(tau, self.values))
@@ -1185,17 +1208,17 @@ def allan_mask(spec: Spec, sensor: str = "gyro") -> AllanMask:
     family = SENSORS[sensor]
     tolerances = {t.id: t.tolerance_si for t in allocation.terms}
     values: dict[str, float] = {}
-    remarks: list[str] = []
+    remarks: list[Remark] = []
     for name in ("N", "B", "K"):
         term = family.quantities[name].term
         if term is None:
-            remarks.append(f"{family.quantities[name].name}: no such term in the model; not in the mask")
+            remarks.append(Remark("allan_mask_no_term", name=f"allan_name_{family.group}_{name}"))
             continue
         tol = tolerances.get(term)
         if tol is None:
-            remarks.append(f"{term}: not allocated (the spec does not give it); not in the mask")
+            remarks.append(Remark("allan_mask_not_allocated", term=term))
         elif not math.isfinite(tol):
-            remarks.append(f"{term}: unbounded tolerance; not in the mask")
+            remarks.append(Remark("allan_mask_unbounded", term=term))
         else:
             values[name] = tol / level
     return AllanMask(spec_file=spec.file, spec_name=spec.name, level=level, values=values,
@@ -1233,22 +1256,20 @@ def _duration(seconds: float) -> str:
 
 
 def _stated_by(analysis: AllanAnalysis) -> str:
-    return ("stated in the log's header" if analysis.unit_source == "the header"
-            else "given by --unit")
+    from gyroreq.report.i18n import Translator
+
+    return Translator()("allan_unit_header" if analysis.unit_source == "the header"
+                        else "allan_unit_option")
 
 
 def method_text(analysis: AllanAnalysis) -> str:
-    kind = ("rate samples (data_type freq)" if analysis.kind == "rate"
-            else "angle increments cumulated to the angle (data_type phase)")
-    return (f"Overlapping Allan deviation (allantools.oadev, {kind}) at octave tau up to a quarter "
-            f"of the record; Greenhall's edf per tau for the dominant noise type; weighted NNLS "
-            f"of sigma^2 = 3Q^2/tau^2 + N^2/tau + (2 ln2/pi) B^2 + K^2 tau/3 (IEEE Std 952-1997 "
-            f"Annex C), weights 1/SD of each sigma^2 from its edf on the fitted curve. Intervals: "
-            f"68.3 %, from a parametric bootstrap: {BOOTSTRAP_REPLICAS} Allan curves re-simulated "
-            f"from the fitted coefficients (chi-square estimates of Greenhall's edf, correlated "
-            f"between tau as the fitted noise makes them), refitted, bootstrap-t on log c; N's "
-            f"interval widened by a model-error allowance, the flicker floor's share of sigma^2 "
-            f"at the shortest tau relative to the white term's.")
+    """The fit's method in English (the datasheet's notes; the page writes it in its
+    language from the same message, ``allan_method`` of :mod:`gyroreq.report.i18n`)."""
+    from gyroreq.report.i18n import Translator
+
+    tr = Translator()
+    return tr("allan_method", kind=tr(f"allan_method_kind_{analysis.kind}"),
+              replicas=BOOTSTRAP_REPLICAS)
 
 
 def _provenance(analysis: AllanAnalysis, fit: AllanFit) -> str:
@@ -1638,9 +1659,10 @@ def mask_notes(judgement: MaskJudgement, tr: Any = None) -> list[str]:
     from gyroreq.report.i18n import Translator
 
     tr = tr or Translator()
-    out = [tr("allan_mask_above", tau=f"{tr.num(tau, 4)} s", axis=axis, ratio=tr.num(ratio, 3))
+    out = [tr("allan_mask_above", tau=f"{tr.num(tau, 4)} {tr.unit('s')}", axis=axis,
+              ratio=tr.num(ratio, 3))
            for axis, tau, ratio in judgement.above]
-    return out + list(judgement.mask.remarks)
+    return out + [r.text(tr) for r in judgement.mask.remarks]
 
 
 def mask_record(judgement: MaskJudgement, analysis: AllanAnalysis) -> dict[str, Any]:
@@ -1675,96 +1697,50 @@ def mask_record(judgement: MaskJudgement, analysis: AllanAnalysis) -> dict[str, 
     return record
 
 
-def html_page(analysis: AllanAnalysis, document: dict[str, Any],
-              mask: AllanMask | None = None) -> str:
-    """A self-contained HTML page: the log, the coefficients, the plot (inline SVG)."""
-    e = html.escape
-    log = analysis.log
-    fam = analysis.sensor
-    rows = []
+def page_result(analysis: AllanAnalysis, document: dict[str, Any], mask: AllanMask | None = None,
+                *, lang: str = "en") -> dict[str, Any]:
+    """What the HTML page shows, computed once: the log, each axis's coefficients and points in
+    their display units, the plot (inline SVG), the mask's verdict and notes in ``lang``
+    (:func:`mask_statement`, :func:`mask_notes`) and the datasheet's header. Rendered by
+    :func:`gyroreq.report.allan_page.render_allan_page`."""
+    from gyroreq.report.i18n import Translator
+
+    log, fam = analysis.log, analysis.sensor
+    plot = si_factor(fam.plot_unit, fam.rate_dimension)
+    rows: list[dict[str, Any]] = []
+    points: list[dict[str, Any]] = []
     for axis, fit in analysis.fits.items():
-        lo_t, hi_t = fit.tau_range
         for name in COEFFICIENTS:
             coef = fit.coefficients[name]
-            q = fam.quantities[name]
+            row: dict[str, Any] = {"axis": axis, "coefficient": name,
+                                   "unit": fam.quantities[name].unit, "present": coef.present,
+                                   "tau_range": fit.tau_range, "overbound": fit.overbound}
             if coef.present:
-                v, lo, hi = (analysis.in_unit(name, x) for x in (coef.value, coef.low, coef.high))
-                lo3, hi3 = (analysis.in_unit(name, x) for x in coef.interval(0.9973))
-                flag = "" if coef.significant else " (not significant)"
-                cells = (f"<td>{_fmt(v)}{flag}</td><td>{_fmt(lo)} – {_fmt(hi)}</td>"
-                         f"<td>{_fmt(lo3)} – {_fmt(hi3)}</td><td>{coef.edf:.3g}</td>")
+                row |= {"value": analysis.in_unit(name, coef.value),
+                        "interval": tuple(analysis.in_unit(name, x) for x in (coef.low, coef.high)),
+                        "interval_3sigma": tuple(analysis.in_unit(name, x)
+                                                 for x in coef.interval(0.9973)),
+                        "significant": coef.significant, "edf": coef.edf}
             else:
-                limit = analysis.in_unit(name, coef.high)
-                cells = (f"<td>not detected</td><td>&lt; {_fmt(limit, 3)}</td><td></td>"
-                         f"<td></td>")
-            rows.append(f"<tr><td>{e(axis)}</td><td>{e(q.name)}</td><td>{e(q.unit)}</td>{cells}"
-                        f"<td>{_seconds(lo_t)} – {_seconds(hi_t)}</td>"
-                        f"<td>{fit.overbound:.4g}</td></tr>")
-    points = []
-    for axis, fit in analysis.fits.items():
+                row["limit"] = analysis.in_unit(name, coef.high)
+            rows.append(row)
         c = fit.curve
-        for i in range(c.tau.size):
-            points.append(f"<tr><td>{e(axis)}</td><td>{c.tau[i]:.6g}</td>"
-                          f"<td>{c.adev[i] / si_factor(fam.plot_unit, fam.rate_dimension):.5g}</td>"
-                          f"<td>{fit.low[i] / si_factor(fam.plot_unit, fam.rate_dimension):.4g} – "
-                          f"{fit.high[i] / si_factor(fam.plot_unit, fam.rate_dimension):.4g}</td>"
-                          f"<td>{fit.edf[i]:.4g}</td><td>{int(fit.alpha[i])}</td>"
-                          f"<td>{'yes' if fit.used[i] else 'no'}</td></tr>")
-    mask_html = ""
+        points += [{"axis": axis, "tau": float(c.tau[i]), "adev": float(c.adev[i] / plot),
+                    "low": float(fit.low[i] / plot), "high": float(fit.high[i] / plot),
+                    "edf": float(fit.edf[i]), "alpha": int(fit.alpha[i]), "used": bool(fit.used[i])}
+                   for i in range(c.tau.size)]
+    mask_part = None
     if mask is not None:
-        from gyroreq.report.i18n import Translator
-
-        tr = Translator()
+        tr = Translator(lang)
         judgement = judge_mask(analysis, mask)
-        items = [f"<li>{e(n)}</li>" for n in mask_notes(judgement, tr)]
-        verdict = e(mask_statement(judgement, analysis, tr))
-        if judgement.verdict != "met":
-            verdict = f"<strong>{verdict}</strong>"
-        mask_html = (f"<h2>Spec mask</h2><p>{e(mask.spec_name)} ({e(str(mask.spec_file))}): the ADEV "
-                     f"of a process at the allocated tolerances, at 1σ (the requirement's level is "
-                     f"{mask.level:g}σ; a kσ tolerance is divided by k).</p><p>{verdict}</p>"
-                     f"<ul>{''.join(items)}</ul>")
-    svg = figure_svg(analysis, mask)
-    title = f"Allan deviation of {Path(log.file).name}"
-    return f"""<!DOCTYPE html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<title>{e(title)}</title>
-<style>
-body {{ font-family: system-ui, sans-serif; max-width: 60em; margin: 2em auto; padding: 0 1em; }}
-table {{ border-collapse: collapse; font-size: 0.9em; }}
-td, th {{ border: 1px solid #ccc; padding: 0.2em 0.5em; text-align: right; }}
-th {{ background: #f4f4f4; }}
-td:first-child, td:nth-child(2) {{ text-align: left; }}
-.small {{ font-size: 0.85em; color: #444; }}
-</style>
-</head>
-<body>
-<h1>{e(title)}</h1>
-<p>{e(log.file)} (sha256 {e(log.sha256[:16])}): {e(analysis.kind)} samples in {e(analysis.unit)}
-(the unit {e(_stated_by(analysis))}),
-{analysis.rate_hz:g} Hz, {log.n_samples} samples ({e(_duration(analysis.record_s))}), axes
-{e(', '.join(analysis.fits))}; sensor {e(fam.group)}.</p>
-<h2>Fitted coefficients</h2>
-<table>
-<tr><th>axis</th><th>coefficient</th><th>unit</th><th>value</th><th>68.3 % interval</th>
-<th>99.73 % interval</th><th>edf ν</th><th>τ fitted</th><th>overbound</th></tr>
-{''.join(rows)}
-</table>
-<p class="small">{e(method_text(analysis))} Q is kept only when significant (ĉ &gt; 2 SD).</p>
-{mask_html}
-<h2>Plot</h2>
-{svg}
-<h2>Points</h2>
-<table>
-<tr><th>axis</th><th>τ (s)</th><th>ADEV ({e(fam.plot_unit)})</th><th>1σ interval</th><th>edf</th>
-<th>α</th><th>fitted</th></tr>
-{''.join(points)}
-</table>
-<h2>Datasheet</h2>
-<p>{e(str(document['vendor']))} {e(str(document['model']))}, grade {e(str(document['grade']))}.</p>
-<p class="small">{e(str(document.get('notes', '')))}</p>
-</body>
-</html>
-"""
+        mask_part = {"spec_name": mask.spec_name, "spec_file": str(mask.spec_file),
+                     "level": mask.level, "verdict": judgement.verdict,
+                     "statement": mask_statement(judgement, analysis, tr),
+                     "notes": mask_notes(judgement, tr)}
+    return {"file": log.file, "name": Path(log.file).name, "sha256": log.sha256[:16],
+            "kind": analysis.kind, "unit": analysis.unit, "unit_source": analysis.unit_source,
+            "rate_hz": analysis.rate_hz, "samples": log.n_samples, "record_s": analysis.record_s,
+            "axes": list(analysis.fits), "sensor": fam.group, "plot_unit": fam.plot_unit,
+            "replicas": BOOTSTRAP_REPLICAS, "rows": rows, "points": points, "mask": mask_part,
+            "svg": figure_svg(analysis, mask),
+            "datasheet": {k: document.get(k) for k in ("vendor", "model", "grade", "notes")}}

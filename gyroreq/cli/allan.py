@@ -56,6 +56,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         "with --html and --png all or none; a device or FIFO is written "
                         "into, never replaced)")
     p.add_argument("--html", metavar="FILE", default=None, help="write an HTML page with the plot")
+    p.add_argument("--lang", choices=("en", "ru", "uk"), default="en",
+                   help="language of the HTML page (default: en; the datasheet and the "
+                        "terminal's lines are written in English)")
     p.add_argument("--png", metavar="FILE", default=None, help="write the plot as a PNG")
     from gyroreq.cli.common import add_dpi_argument
 
@@ -120,9 +123,9 @@ def run(args: argparse.Namespace) -> int:
         analyse_log,
         datasheet_document,
         datasheet_text,
-        html_page,
         judge_mask,
         mask_statement,
+        page_result,
         png_bytes,
         require_allantools,
     )
@@ -160,7 +163,10 @@ def run(args: argparse.Namespace) -> int:
     if not stdout:
         outputs.append(Output(args.output, text.encode("utf-8"), "--output"))
     if args.html:
-        outputs.append(Output(args.html, html_page(analysis, document, mask).encode("utf-8"),
+        from gyroreq.report.allan_page import render_allan_page
+
+        page = page_result(analysis, document, mask, lang=args.lang)
+        outputs.append(Output(args.html, render_allan_page(page, args.lang).encode("utf-8"),
                               "--html"))
     if args.png:
         outputs.append(Output(args.png, png_bytes(analysis, mask, args.dpi or 130.0), "--png"))

@@ -1579,6 +1579,67 @@ _ALLAN_MESSAGES: dict[str, dict[str, str]] = {
                                      "undecided)"),
         "allan_mask_above": ("the measured Allan deviation is above the mask at τ = {tau} (axis "
                              "{axis}, × {ratio}): shown, not judged"),
+        # The HTML page of ``gyroreq allan --html`` (templates/allan.html.j2).
+        "allan_page_title": "Allan deviation of {file}",
+        "allan_page_log": ("{file} (sha256 {sha}): {kind} samples in {unit} (the unit {stated}), "
+                           "{rate}, {samples} samples ({duration}), axes {axes}; sensor {sensor}."),
+        "allan_kind_rate": "rate",
+        "allan_kind_increment": "increment",
+        "allan_unit_header": "stated in the log's header",
+        "allan_unit_option": "given by --unit",
+        "allan_sensor_gyro": "gyro",
+        "allan_sensor_accel": "accel",
+        "allan_coefficients": "Fitted coefficients",
+        "allan_col_axis": "axis",
+        "allan_col_coefficient": "coefficient",
+        "allan_col_unit": "unit",
+        "allan_col_value": "value",
+        "allan_col_interval_68": "68.3 % interval",
+        "allan_col_interval_9973": "99.73 % interval",
+        "allan_col_edf": "edf ν",
+        "allan_col_tau_fitted": "τ fitted",
+        "allan_col_overbound": "overbound",
+        "allan_col_adev": "ADEV ({unit})",
+        "allan_col_1sigma": "1σ interval",
+        "allan_col_edf_point": "edf",
+        "allan_col_fitted": "fitted",
+        "allan_yes": "yes",
+        "allan_no": "no",
+        "allan_not_significant": "{value} (not significant)",
+        "allan_not_detected": "not detected",
+        "allan_name_gyro_Q": "angle quantisation noise Q",
+        "allan_name_gyro_N": "angle random walk N",
+        "allan_name_gyro_B": "bias instability B",
+        "allan_name_gyro_K": "rate random walk K",
+        "allan_name_accel_Q": "velocity quantisation noise Q",
+        "allan_name_accel_N": "velocity random walk N",
+        "allan_name_accel_B": "bias instability B",
+        "allan_name_accel_K": "acceleration random walk K",
+        "allan_method_kind_rate": "rate samples (data_type freq)",
+        "allan_method_kind_increment": "angle increments cumulated to the angle (data_type phase)",
+        "allan_method": ("Overlapping Allan deviation (allantools.oadev, {kind}) at octave tau up to "
+                         "a quarter of the record; Greenhall's edf per tau for the dominant noise "
+                         "type; weighted NNLS of sigma^2 = 3Q^2/tau^2 + N^2/tau + (2 ln2/pi) B^2 + "
+                         "K^2 tau/3 (IEEE Std 952-1997 Annex C), weights 1/SD of each sigma^2 from "
+                         "its edf on the fitted curve. Intervals: 68.3 %, from a parametric "
+                         "bootstrap: {replicas} Allan curves re-simulated from the fitted "
+                         "coefficients (chi-square estimates of Greenhall's edf, correlated between "
+                         "tau as the fitted noise makes them), refitted, bootstrap-t on log c; N's "
+                         "interval widened by a model-error allowance, the flicker floor's share of "
+                         "sigma^2 at the shortest tau relative to the white term's."),
+        "allan_q_kept": "Q is kept only when significant (ĉ > 2 SD).",
+        "allan_mask_heading": "Spec mask",
+        "allan_mask_intro": ("{name} ({file}): the ADEV of a process at the allocated tolerances, "
+                             "at 1σ (the requirement's level is {level}σ; a kσ tolerance is "
+                             "divided by k)."),
+        "allan_mask_no_term": "{name}: no such term in the model; not in the mask",
+        "allan_mask_not_allocated": "{term}: not allocated (the spec does not give it); not in the mask",
+        "allan_mask_unbounded": "{term}: unbounded tolerance; not in the mask",
+        "allan_plot": "Plot",
+        "allan_points": "Points",
+        "allan_datasheet": "Datasheet",
+        "allan_datasheet_line": "{vendor} {model}, grade {grade}.",
+        "allan_datasheet_notes": "The datasheet's notes: its `notes` field.",
     },
     "ru": {
         "allan_mask_met": "маска {spec}: выполнена — {items} ({basis})",
@@ -1594,6 +1655,67 @@ _ALLAN_MESSAGES: dict[str, dict[str, str]] = {
                                      "не решено)"),
         "allan_mask_above": ("измеренная девиация Аллана выше маски при τ = {tau} (ось {axis}, "
                              "× {ratio}): показано, но не оценивается"),
+        "allan_page_title": "Девиация Аллана: {file}",
+        "allan_page_log": ("{file} (SHA-256 {sha}): {kind} в {unit} (единица {stated}), {rate}, "
+                           "{samples} отсчётов ({duration}), оси {axes}; датчик: {sensor}."),
+        "allan_kind_rate": "отсчёты скорости",
+        "allan_kind_increment": "приращения",
+        "allan_unit_header": "указана в заголовке журнала",
+        "allan_unit_option": "задана параметром `--unit`",
+        "allan_sensor_gyro": "гироскоп",
+        "allan_sensor_accel": "акселерометр",
+        "allan_coefficients": "Найденные коэффициенты",
+        "allan_col_axis": "ось",
+        "allan_col_coefficient": "коэффициент",
+        "allan_col_unit": "единица",
+        "allan_col_value": "значение",
+        "allan_col_interval_68": "интервал 68,3 %",
+        "allan_col_interval_9973": "интервал 99,73 %",
+        "allan_col_edf": "ν (число степеней свободы)",
+        "allan_col_tau_fitted": "τ аппроксимации",
+        "allan_col_overbound": "коэффициент запаса",
+        "allan_col_adev": "девиация Аллана ({unit})",
+        "allan_col_1sigma": "интервал 1σ",
+        "allan_col_edf_point": "ν",
+        "allan_col_fitted": "в аппроксимации",
+        "allan_yes": "да",
+        "allan_no": "нет",
+        "allan_not_significant": "{value} (не значим)",
+        "allan_not_detected": "не обнаружен",
+        "allan_name_gyro_Q": "шум квантования угла Q",
+        "allan_name_gyro_N": "случайное блуждание угла N",
+        "allan_name_gyro_B": "нестабильность смещения B",
+        "allan_name_gyro_K": "случайное блуждание угловой скорости K",
+        "allan_name_accel_Q": "шум квантования скорости Q",
+        "allan_name_accel_N": "случайное блуждание скорости N",
+        "allan_name_accel_B": "нестабильность смещения B",
+        "allan_name_accel_K": "случайное блуждание ускорения K",
+        "allan_method_kind_rate": "отсчёты скорости, `data_type freq`",
+        "allan_method_kind_increment": "приращения угла, накопленные в угол, `data_type phase`",
+        "allan_method": ("Перекрывающаяся девиация Аллана (`allantools.oadev`, {kind}) при τ через "
+                         "октаву до четверти длины записи; число степеней свободы по Гринхоллу для "
+                         "каждого τ по преобладающему типу шума; взвешенный МНК с неотрицательными "
+                         "коэффициентами для σ² = 3Q²/τ² + N²/τ + (2 ln2/π) B² + K² τ/3 "
+                         "(IEEE Std 952-1997, приложение C), веса — 1/СКО каждого σ² по его числу "
+                         "степеней свободы на найденной кривой. Интервалы: 68,3 %, по "
+                         "параметрическому бутстрепу: {replicas} кривых Аллана, заново смоделированных "
+                         "по найденным коэффициентам (оценки χ² с числом степеней свободы по "
+                         "Гринхоллу, коррелированные между τ так, как их связывает найденный шум), "
+                         "аппроксимированы заново, бутстреп-t по ln c; интервал N расширен допуском "
+                         "на ошибку модели — долей фликкер-шума в σ² при наименьшем τ относительно "
+                         "доли белого шума."),
+        "allan_q_kept": "Q оставлен, только если он значим (ĉ > 2 СКО).",
+        "allan_mask_heading": "Маска ТЗ",
+        "allan_mask_intro": ("{name} ({file}): девиация Аллана процесса с распределёнными допусками, "
+                             "на уровне 1σ (уровень требования {level}σ; допуск kσ делится на k)."),
+        "allan_mask_no_term": "{name}: такого члена нет в модели; не входит в маску",
+        "allan_mask_not_allocated": "`{term}`: не распределён (ТЗ его не задаёт); не входит в маску",
+        "allan_mask_unbounded": "`{term}`: допуск не ограничен; не входит в маску",
+        "allan_plot": "График",
+        "allan_points": "Точки",
+        "allan_datasheet": "Паспорт датчика",
+        "allan_datasheet_line": "{vendor} {model}, класс: {grade}.",
+        "allan_datasheet_notes": "Примечания паспорта (на английском) — в его поле `notes`.",
     },
     "uk": {
         "allan_mask_met": "маска {spec}: виконана — {items} ({basis})",
@@ -1609,6 +1731,67 @@ _ALLAN_MESSAGES: dict[str, dict[str, str]] = {
                                      "не вирішено)"),
         "allan_mask_above": ("виміряна девіація Аллана вища за маску при τ = {tau} (вісь {axis}, "
                              "× {ratio}): показано, але не оцінюється"),
+        "allan_page_title": "Девіація Аллана: {file}",
+        "allan_page_log": ("{file} (SHA-256 {sha}): {kind} в {unit} (одиниця {stated}), {rate}, "
+                           "{samples} відліків ({duration}), осі {axes}; датчик: {sensor}."),
+        "allan_kind_rate": "відліки швидкості",
+        "allan_kind_increment": "прирости",
+        "allan_unit_header": "вказана в заголовку журналу",
+        "allan_unit_option": "задана параметром `--unit`",
+        "allan_sensor_gyro": "гіроскоп",
+        "allan_sensor_accel": "акселерометр",
+        "allan_coefficients": "Знайдені коефіцієнти",
+        "allan_col_axis": "вісь",
+        "allan_col_coefficient": "коефіцієнт",
+        "allan_col_unit": "одиниця",
+        "allan_col_value": "значення",
+        "allan_col_interval_68": "інтервал 68,3 %",
+        "allan_col_interval_9973": "інтервал 99,73 %",
+        "allan_col_edf": "ν (число ступенів свободи)",
+        "allan_col_tau_fitted": "τ апроксимації",
+        "allan_col_overbound": "коефіцієнт запасу",
+        "allan_col_adev": "девіація Аллана ({unit})",
+        "allan_col_1sigma": "інтервал 1σ",
+        "allan_col_edf_point": "ν",
+        "allan_col_fitted": "в апроксимації",
+        "allan_yes": "так",
+        "allan_no": "ні",
+        "allan_not_significant": "{value} (не значущий)",
+        "allan_not_detected": "не виявлено",
+        "allan_name_gyro_Q": "шум квантування кута Q",
+        "allan_name_gyro_N": "випадкове блукання кута N",
+        "allan_name_gyro_B": "нестабільність зміщення B",
+        "allan_name_gyro_K": "випадкове блукання кутової швидкості K",
+        "allan_name_accel_Q": "шум квантування швидкості Q",
+        "allan_name_accel_N": "випадкове блукання швидкості N",
+        "allan_name_accel_B": "нестабільність зміщення B",
+        "allan_name_accel_K": "випадкове блукання прискорення K",
+        "allan_method_kind_rate": "відліки швидкості, `data_type freq`",
+        "allan_method_kind_increment": "прирости кута, накопичені в кут, `data_type phase`",
+        "allan_method": ("Перекривна девіація Аллана (`allantools.oadev`, {kind}) при τ через "
+                         "октаву до чверті довжини запису; число ступенів свободи за Грінголлом для "
+                         "кожного τ за переважним типом шуму; зважений МНК з невід'ємними "
+                         "коефіцієнтами для σ² = 3Q²/τ² + N²/τ + (2 ln2/π) B² + K² τ/3 "
+                         "(IEEE Std 952-1997, додаток C), ваги — 1/СКВ кожного σ² за його числом "
+                         "ступенів свободи на знайденій кривій. Інтервали: 68,3 %, за "
+                         "параметричним бутстрепом: {replicas} кривих Аллана, заново змодельованих "
+                         "за знайденими коефіцієнтами (оцінки χ² з числом ступенів свободи за "
+                         "Грінголлом, корельовані між τ так, як їх пов'язує знайдений шум), "
+                         "апроксимовані заново, бутстреп-t за ln c; інтервал N розширено допуском "
+                         "на похибку моделі — часткою фліккер-шуму в σ² при найменшому τ відносно "
+                         "частки білого шуму."),
+        "allan_q_kept": "Q залишено, лише якщо він значущий (ĉ > 2 СКВ).",
+        "allan_mask_heading": "Маска ТЗ",
+        "allan_mask_intro": ("{name} ({file}): девіація Аллана процесу з розподіленими допусками, "
+                             "на рівні 1σ (рівень вимоги {level}σ; допуск kσ ділиться на k)."),
+        "allan_mask_no_term": "{name}: такого члена немає в моделі; не входить до маски",
+        "allan_mask_not_allocated": "`{term}`: не розподілено (ТЗ його не задає); не входить до маски",
+        "allan_mask_unbounded": "`{term}`: допуск не обмежено; не входить до маски",
+        "allan_plot": "Графік",
+        "allan_points": "Точки",
+        "allan_datasheet": "Паспорт датчика",
+        "allan_datasheet_line": "{vendor} {model}, клас: {grade}.",
+        "allan_datasheet_notes": "Примітки паспорта (англійською) — у його полі `notes`.",
     },
 }
 for _lang, _entries in _ALLAN_MESSAGES.items():
