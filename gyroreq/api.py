@@ -65,7 +65,7 @@ def budget(spec: SpecLike) -> pd.DataFrame:
     """The direct budget as a DataFrame (one row per term, the JSON's columns; the
     operating point, the totals and the requirement in ``df.attrs``)."""
     from gyroreq.analyses.budget import compute_budget
-    from gyroreq.report.document import budget_document
+    from gyroreq.report.budget_document import budget_document
 
     doc = budget_document(compute_budget(_spec(spec)))
     return _frame(doc["terms"], "id", _attrs(doc, "terms"))
@@ -158,7 +158,7 @@ def simulate(spec: SpecLike, runs: int = 1000, seed: int = 0, *, rate_hz: float 
     """``gyroreq simulate``: the time-domain Monte Carlo beside the analytic budget; one row
     per term (simulated and analytic σ, their ratio, with intervals)."""
     from gyroreq.analyses.simulate import simulate_spec
-    from gyroreq.report.simulation import simulation_document
+    from gyroreq.report.simulation_document import simulation_document
 
     doc = simulation_document(simulate_spec(_spec(spec, set), runs, seed, rate_hz,
                                             per_term=per_term))

@@ -718,7 +718,7 @@ def test_the_allan_examples_run(tmp_path, monkeypatch, capsys):
     import shlex
     import shutil
 
-    from gyroreq.cli.examples import EXAMPLES
+    from gyroreq.cli.help_examples import EXAMPLES
 
     rng = np.random.default_rng(3)
     np.savetxt(tmp_path / "gyro.csv", rng.normal(0, 1e-3, 4096))

@@ -21,7 +21,7 @@ from conftest import ROOT, one_line
 import gyroreq.inputs.yamlio as yamlio
 import gyroreq.report.output as output
 from gyroreq.cli import INTERRUPTED, build_parser, main
-from gyroreq.cli.examples import EXAMPLES
+from gyroreq.cli.help_examples import EXAMPLES
 
 SPEC = ROOT / "specs" / "cyclone4.yaml"
 BALANCED = ROOT / "specs" / "balanced.yaml"

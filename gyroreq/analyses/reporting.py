@@ -53,7 +53,7 @@ def build_report(spec: Spec, *, with_curves: bool = False, with_allocation: bool
     (:class:`~gyroreq.solve.allocate.SolverError`) the report keeps the direct budget, its
     ``allocation_failure`` says why and the sections that need an allocation are left out.
     """
-    from gyroreq.report.document import budget_document
+    from gyroreq.report.budget_document import budget_document
     from gyroreq.solve.allocate import SolverError
 
     ranged = None
@@ -118,7 +118,7 @@ def build_report(spec: Spec, *, with_curves: bool = False, with_allocation: bool
             "shown": "the direct budget only: the balanced tolerances, and what depends on "
                      "them, could not be computed"}
     from gyroreq.analyses.reference import reference_columns
-    from gyroreq.report.document import attach_reference
+    from gyroreq.report.budget_document import attach_reference
 
     attach_reference(document, reference_columns(spec, {t.id: t.azimuth_error for t in result.terms}))
     if with_curves:

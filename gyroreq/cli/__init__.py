@@ -19,7 +19,7 @@ from typing import NoReturn
 
 from gyroreq import __version__
 from gyroreq.cli.common import refuse_overwriting_inputs, refuse_reading_stdin_twice
-from gyroreq.cli.examples import epilog
+from gyroreq.cli.help_examples import epilog
 from gyroreq.errors import GyroreqError
 from gyroreq.inputfiles import clear as clear_inputs
 

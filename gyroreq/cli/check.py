@@ -7,7 +7,7 @@ import glob
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    from gyroreq.report.check_output import CHECK_FORMATS
+    from gyroreq.report.check_render import CHECK_FORMATS
 
     p = sub.add_parser("check", help="check specs for validity, requirement, balance, stale reports",
                        description="Checks: valid, requirement, balance, candidates, report. "
@@ -47,7 +47,7 @@ def run(args: argparse.Namespace) -> int:
     from gyroreq.analyses.check import check_spec, exit_code
     from gyroreq.cli.common import output_suffix_format
     from gyroreq.errors import InputError
-    from gyroreq.report.check_output import CHECK_FORMATS, render_check
+    from gyroreq.report.check_render import CHECK_FORMATS, render_check
     from gyroreq.report.output import emit, write_atomic
 
     fmt = args.format or output_suffix_format(args.output, CHECK_FORMATS, CHECK_SUFFIXES) or "text"

@@ -107,7 +107,7 @@ def _check_plot(path: str | None) -> None:
 def run(args: argparse.Namespace) -> int:
     from gyroreq.analyses.executor import default_workers, executor_for
     from gyroreq.analyses.simulate import simulate_spec
-    from gyroreq.report.simulation import simulation_document
+    from gyroreq.report.simulation_document import simulation_document
 
     fmt = output_format(args, FORMATS)
     for value, option in ((args.runs, "--runs"), (args.rate, "--rate"),
@@ -182,7 +182,7 @@ def _noise_study(spec: Spec, args: argparse.Namespace) -> dict[str, Any]:
     """Run the noise study at the spec's operating point; its target is the requirement."""
     from gyroreq.analyses.noise_study import run_noise_study
     from gyroreq.analyses.simulate import SimulationInputError, spec_levels
-    from gyroreq.report.simulation import noise_study_document
+    from gyroreq.report.simulation_document import noise_study_document
     from gyroreq.terms import term_index
 
     config = _noise_config(spec, args)

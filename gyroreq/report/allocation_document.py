@@ -22,7 +22,7 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 from gyroreq.numbers import ARCMIN
-from gyroreq.report.document import procedure_document
+from gyroreq.report.budget_document import procedure_document
 from gyroreq.report.unit_text import display
 
 if TYPE_CHECKING:

@@ -21,7 +21,7 @@ from gyroreq import __version__
 from gyroreq.inputs.conventions import DEFAULT_KIND
 from gyroreq.inputs.units import in_unit
 from gyroreq.numbers import ARCMIN, format_number
-from gyroreq.report.document import (
+from gyroreq.report.budget_document import (
     azimuth_arcmin,
     operating_point_document,
     sigma_label,

@@ -10,9 +10,9 @@ are defined once under ``$defs`` and referenced; a schema carries only the defin
 it uses. ``run`` (wall times) is optional wherever it appears: ``--reproducible`` drops it.
 
 Nothing here reads a result object: the schemas describe what
-:mod:`gyroreq.report.document`, :mod:`gyroreq.report.allocation_document`,
-:mod:`gyroreq.report.compare_document`, :mod:`gyroreq.report.simulation`,
-:mod:`gyroreq.report.sweep_document`, :mod:`gyroreq.report.check_output` and
+:mod:`gyroreq.report.budget_document`, :mod:`gyroreq.report.allocation_document`,
+:mod:`gyroreq.report.compare_document`, :mod:`gyroreq.report.simulation_document`,
+:mod:`gyroreq.report.sweep_document`, :mod:`gyroreq.report.check_render` and
 :mod:`gyroreq.analyses.diff` write.
 """
 

@@ -1,6 +1,6 @@
 """Render a report document with jinja2 templates (Markdown, HTML, LaTeX), as CSV or JSON.
 
-The document is the plain dict of :mod:`gyroreq.report.document` (the JSON
+The document is the plain dict of :mod:`gyroreq.report.budget_document` (the JSON
 contract). Templates receive:
 
 ``doc``

@@ -6,7 +6,7 @@ from typing import TYPE_CHECKING, Any
 
 from gyroreq import __version__
 from gyroreq.numbers import ARCMIN
-from gyroreq.report.document import operating_point_document, sigma_label, technology_document
+from gyroreq.report.budget_document import operating_point_document, sigma_label, technology_document
 from gyroreq.report.unit_text import display
 from gyroreq.terms import TERM_IDS, TERMS
 
