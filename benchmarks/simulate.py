@@ -38,7 +38,7 @@ def main(argv: list[str] | None = None) -> int:
     from gyroreq.analyses.simulate import DEFAULT_RATE_HZ, TimeGrid, monte_carlo, spec_levels
     from gyroreq.inputs.spec import load_spec
     from gyroreq.model import estimator
-    from gyroreq.numbers import ARCMIN
+    from gyroreq.number_format import ARCMIN
 
     rate = DEFAULT_RATE_HZ if args.rate is None else args.rate
 

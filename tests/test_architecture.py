@@ -5,7 +5,7 @@ Data flow one way: ``inputs`` (YAML, schema, units, specs, datasheets) and ``mod
 ``cli``. The ``report`` layer formats result objects and documents: besides itself it
 imports only ``inputs`` (unit conversion, datasheet conventions) at run time, and result
 types under TYPE_CHECKING; it never calls physics, the solver or a use case, so use
-cases may call it to render. Shared vocabulary (``errors``, ``numbers``, ``terms``)
+cases may call it to render. Shared vocabulary (``errors``, ``number_format``, ``terms``)
 is importable from everywhere; ``cli`` from nowhere but ``__main__``.
 """
 
@@ -16,7 +16,7 @@ import pytest
 from conftest import ROOT
 
 PACKAGE = ROOT / "gyroreq"
-BASE = {"gyroreq", "gyroreq.errors", "gyroreq.numbers", "gyroreq.terms", "gyroreq.inputfiles"}
+BASE = {"gyroreq", "gyroreq.errors", "gyroreq.number_format", "gyroreq.terms", "gyroreq.inputfiles"}
 """Shared vocabulary: importable from every layer."""
 
 ALLOWED: dict[str, set[str]] = {

@@ -26,7 +26,7 @@ from gyroreq.analyses.curves import (
 )
 from gyroreq.inputs.spec import load_spec
 from gyroreq.model import ModelOptions, OperatingPoint
-from gyroreq.numbers import ARCMIN
+from gyroreq.number_format import ARCMIN
 from gyroreq.report import plots, svg_charts
 from gyroreq.report.i18n import Translator
 from gyroreq.terms import TERM_IDS

@@ -29,7 +29,7 @@ import yaml
 from conftest import ROOT
 
 from gyroreq.cli import main
-from gyroreq.numbers import format_number, localize
+from gyroreq.number_format import format_number, localize
 from gyroreq.report import i18n
 from gyroreq.report.i18n import Translator
 from gyroreq.report.render import render

@@ -14,7 +14,7 @@ from gyroreq.cli import main
 from gyroreq.cli.report import SOLVE_FOR as CLI_SOLVE_FOR
 from gyroreq.inputs.spec import load_spec
 from gyroreq.model import sensitivities
-from gyroreq.numbers import ARCMIN
+from gyroreq.number_format import ARCMIN
 from gyroreq.solve.inverse import compute_allocation, solve_readiness
 from gyroreq.terms import CORE_TERM_IDS, TERM_IDS
 

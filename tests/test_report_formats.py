@@ -17,7 +17,7 @@ from test_spec import FULL, write
 
 import gyroreq
 from gyroreq.cli import main
-from gyroreq.numbers import format_number
+from gyroreq.number_format import format_number
 from gyroreq.terms import CORE_TERM_IDS
 
 HOSTILE = "<script>alert(1)</script> & 100% of_x {y} #1 $z ~ ^"

@@ -11,7 +11,7 @@ from conftest import ROOT
 import gyroreq
 from gyroreq.analyses.budget import compute_budget
 from gyroreq.model import alignment as alg
-from gyroreq.numbers import ARCMIN
+from gyroreq.number_format import ARCMIN
 from gyroreq.terms import TERM_IDS
 
 SPEC = ROOT / "specs" / "single-axis.yaml"

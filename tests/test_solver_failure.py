@@ -19,7 +19,7 @@ import gyroreq.solve.allocate as allocate
 from gyroreq.analyses.budget import compute_budget
 from gyroreq.cli import main
 from gyroreq.inputs.spec import load_spec
-from gyroreq.numbers import ARCMIN
+from gyroreq.number_format import ARCMIN
 from gyroreq.report.output_schemas import output_schema
 
 ALLOCATION = ROOT / "specs" / "allocation.yaml"  # several scenarios: Clarabel

@@ -21,7 +21,7 @@ from browser import chromium, external_requests, full_page_screenshot, needs_chr
 from conftest import ROOT
 
 from gyroreq.cli import main
-from gyroreq.numbers import ARCMIN, format_number
+from gyroreq.number_format import ARCMIN, format_number
 from gyroreq.report.render import render
 
 pytestmark = needs_chromium

@@ -18,7 +18,7 @@ from gyroreq.model.combination import combine_rss, combine_sum, contributions, v
 from gyroreq.model.operating_point import READINGS
 from gyroreq.model.total_distribution import input_shape, total_distribution
 from gyroreq.model.validity import IMPOSSIBLE_FRACTION_LIMIT, RELATIVE_LIMIT, TOTAL_LIMIT, Validity
-from gyroreq.numbers import format_number
+from gyroreq.number_format import format_number
 from gyroreq.report.i18n import Translator
 from gyroreq.solve.sensitivities import spec_sensitivities
 from gyroreq.terms import TERMS

@@ -31,7 +31,7 @@ from typing import Any, Literal
 
 from gyroreq.errors import InputError
 from gyroreq.inputfiles import record as record_input
-from gyroreq.numbers import format_number
+from gyroreq.number_format import format_number
 from gyroreq.terms import TERM_IDS
 
 CHECK_IDS = ("valid", "requirement", "balance", "candidates", "report")
@@ -109,7 +109,7 @@ CheckFunction = Callable[[Any, CheckSettings, str | None], list[Finding] | str]
 
 def _check_requirement(spec: Any, settings: CheckSettings, report_file: str | None) -> list[Finding] | str:
     from gyroreq.analyses.budget import compute_budget
-    from gyroreq.numbers import ARCMIN
+    from gyroreq.number_format import ARCMIN
 
     if spec.requirement is None:
         return "the spec has no requirement"

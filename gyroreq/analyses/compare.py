@@ -41,7 +41,7 @@ from gyroreq.inputs.spec import Spec
 from gyroreq.model import ModelOptions, OperatingPoint, sensitivities, sensitivities_over_time, validity
 from gyroreq.model.combination import combine_rss, combine_sum, contributions
 from gyroreq.model.validity import Validity
-from gyroreq.numbers import ARCMIN
+from gyroreq.number_format import ARCMIN
 from gyroreq.solve.inverse import compute_allocation, scenario_sensitivities, shortest_time
 from gyroreq.terms import TERM_IDS, TERMS
 

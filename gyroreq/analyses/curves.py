@@ -23,7 +23,7 @@ from gyroreq.model import (
 )
 from gyroreq.model.combination import combine_rss, contributions
 from gyroreq.model.procedure import named_procedure
-from gyroreq.numbers import ARCMIN
+from gyroreq.number_format import ARCMIN
 from gyroreq.terms import TERM_IDS
 
 NOISE_TERMS = ("gyro.quantization", "gyro.random_walk", "accel.quantization", "accel.velocity_random_walk")

@@ -47,7 +47,7 @@ from gyroreq.analyses.simulate import (
     true_outputs,
 )
 from gyroreq.model import OperatingPoint, alignment
-from gyroreq.numbers import ARCSEC
+from gyroreq.number_format import ARCSEC
 
 NOISE_STREAM = 0x6E6F6973
 """Root entropy tag of the noise study's random streams (independent of the Monte Carlo's)."""

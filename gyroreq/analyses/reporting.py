@@ -134,7 +134,7 @@ def _latitude_range_document(spec: Spec, ranged: RangeAllocation) -> dict[str, A
     grid_points, worst_ratio, requirement_form, remarks}."""
     import math
 
-    from gyroreq.numbers import ARCMIN
+    from gyroreq.number_format import ARCMIN
 
     req = spec.requirement
     assert req is not None

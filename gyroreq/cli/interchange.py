@@ -172,7 +172,7 @@ def _values(spec: Spec, tolerances: bool) -> tuple[dict[str, float], str]:
 
 def _header(spec: Spec, args: argparse.Namespace, what: str) -> list[str]:
     from gyroreq import __version__
-    from gyroreq.numbers import ARCMIN
+    from gyroreq.number_format import ARCMIN
 
     scaled = " (each value's own level divided out)" if not args.tolerances else ""
     lines = [f"{spec.name}: {'balanced tolerances' if args.tolerances else 'sensor values'} "

@@ -7,7 +7,7 @@ from __future__ import annotations
 from typing import Any
 
 from gyroreq import __version__
-from gyroreq.numbers import localize
+from gyroreq.number_format import localize
 from gyroreq.report.i18n import Translator
 from gyroreq.report.render import _environment
 

@@ -12,7 +12,7 @@ from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any, Protocol
 
 from gyroreq import __version__
-from gyroreq.numbers import ARCMIN
+from gyroreq.number_format import ARCMIN
 from gyroreq.report.i18n import Translator
 from gyroreq.report.unit_text import display
 from gyroreq.terms import TERM_BY_ID

@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING, Any
 from gyroreq import __version__
 from gyroreq.inputs.conventions import DEFAULT_KIND
 from gyroreq.inputs.units import in_unit
-from gyroreq.numbers import ARCMIN, format_number
+from gyroreq.number_format import ARCMIN, format_number
 from gyroreq.report.budget_document import (
     azimuth_arcmin,
     operating_point_document,

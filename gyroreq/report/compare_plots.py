@@ -37,7 +37,7 @@ def _label(candidate: dict[str, Any], width: int = 34) -> str:
 
 def totals_bars(document: dict[str, Any], tr: Callable[..., str]) -> str:
     """Horizontal bars of each candidate's total ΔA (log scale) against the requirement."""
-    from gyroreq.numbers import format_number
+    from gyroreq.number_format import format_number
     from gyroreq.report.plots import STYLE, figure_svg, lang_of, localize_svg, pyplot
 
     plt = pyplot()

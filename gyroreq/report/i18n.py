@@ -11,7 +11,7 @@ from collections.abc import Mapping
 from functools import cache, lru_cache
 from typing import Any
 
-from gyroreq.numbers import format_number, localize
+from gyroreq.number_format import format_number, localize
 from gyroreq.report.unit_text import quantity, unit_text
 
 LANGUAGES = ("en", "ru", "uk")

@@ -15,7 +15,7 @@ import re
 from collections.abc import Callable
 from typing import Any
 
-from gyroreq.numbers import localize
+from gyroreq.number_format import localize
 from gyroreq.report.svg_charts import (
     CYCLE,
     DASHED,

@@ -33,7 +33,7 @@ contract). Templates receive:
 and the filters ``num`` (significant digits), ``g`` (a value as given), ``numg`` (rounded to
 significant digits, then as given), ``pct`` (fraction → percent), each in the report's
 language in Markdown and HTML (a decimal comma and grouped thousands in ru/uk,
-:func:`gyroreq.numbers.localize`; ``lnum``/``lg``/``lnumg``/``lpct`` are the localised forms
+:func:`gyroreq.number_format.localize`; ``lnum``/``lg``/``lnumg``/``lpct`` are the localised forms
 in every format, LaTeX's ``num`` staying locale-neutral), ``unit`` (an ASCII unit as Unicode
 text, ``deg/sqrt(h)`` → ``°/√h``; ru ``°/√ч``), ``qty`` (``{{ t.value|g|qty(t.unit) }}``: the
 number and its unit joined by a no-break space), ``siunit`` (``deg/h`` →
@@ -63,7 +63,7 @@ from pathlib import Path
 from typing import Any, cast
 
 from gyroreq import __version__
-from gyroreq.numbers import THIN_SPACE, format_number, localize
+from gyroreq.number_format import THIN_SPACE, format_number, localize
 from gyroreq.report.formats import spreadsheet_safe
 from gyroreq.report.i18n import LANGUAGES, Translator
 from gyroreq.report.sandbox import guarded_finalize, render_limited, sandbox_class
@@ -86,7 +86,7 @@ def template_dir() -> Path:
 
 def format_given(value: float | None, lang: str = "en") -> str:
     """A value as the user gave it (shortest round-trip form, e.g. 0.01, 1e-05), in
-    ``lang``'s convention (:func:`gyroreq.numbers.localize`)."""
+    ``lang``'s convention (:func:`gyroreq.number_format.localize`)."""
     return "—" if value is None else localize(f"{value:g}", lang)
 
 

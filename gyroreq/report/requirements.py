@@ -15,7 +15,7 @@ import io
 from typing import Any
 
 from gyroreq import CITATION as REFERENCE
-from gyroreq.numbers import format_number
+from gyroreq.number_format import format_number
 from gyroreq.report.formats import spreadsheet_safe
 from gyroreq.terms import GROUP_NOUNS
 

@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from gyroreq import __version__
-from gyroreq.numbers import ARCMIN, ARCSEC
+from gyroreq.number_format import ARCMIN, ARCSEC
 from gyroreq.report.budget_document import operating_point_document, technology_document
 from gyroreq.report.unit_text import display
 from gyroreq.terms import TERM_BY_ID, term_index

@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 from gyroreq import __version__
-from gyroreq.numbers import ARCMIN
+from gyroreq.number_format import ARCMIN
 from gyroreq.report.budget_document import operating_point_document, sigma_label, technology_document
 from gyroreq.report.unit_text import display
 from gyroreq.terms import TERM_IDS, TERMS

@@ -22,7 +22,7 @@ from gyroreq.inputs.spec import Requirement, Spec
 from gyroreq.inputs.units import in_unit
 from gyroreq.model import ModelDomainError, sensitivities, sensitivities_over_time
 from gyroreq.model.combination import combine_rss, combine_sum, contributions
-from gyroreq.numbers import ARCMIN
+from gyroreq.number_format import ARCMIN
 from gyroreq.solve.allocate import Allocation, AllocationProblem, InfeasibleAllocationError, allocate
 from gyroreq.solve.sensitivities import spec_sensitivities
 from gyroreq.terms import TERM_BY_ID, TERM_IDS
