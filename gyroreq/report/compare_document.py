@@ -24,8 +24,10 @@ from gyroreq.number_format import ARCMIN, format_number
 from gyroreq.report.budget_document import (
     azimuth_arcmin,
     operating_point_document,
+    procedure_document,
     sigma_label,
     technology_document,
+    vertical_rate,
 )
 from gyroreq.report.unit_text import display
 from gyroreq.terms import GROUP_NOUNS, TERM_BY_ID, TERMS
@@ -320,7 +322,12 @@ def procedure_comparison_document(comparison: ProcedureComparison) -> dict[str, 
             rows.append(None if c is None else {
                 "total_arcmin": azimuth_arcmin(c.total) if not c.impossible else None,
                 "margin_arcmin": c.margin / ARCMIN if not c.impossible else None,
-                "met": c.met, "readiness_s": c.readiness_time})
+                "met": c.fully_met, "met_partial": c.met and not c.fully_met,
+                "readiness_s": c.readiness_time})
         ranking.append({"name": name, "best": comparison.procedures[best].name, "rows": rows})
     return {"names": [p.name for p in comparison.procedures],
-            "unavailable": list(comparison.reasons), "ranking": ranking}
+            "unavailable": list(comparison.reasons), "ranking": ranking,
+            "procedures": [None if r is None else
+                           procedure_document(r.op.procedure, r.op.alignment_time, r.op.table,
+                                              vertical_rate(r.op))
+                           for r in comparison.results]}

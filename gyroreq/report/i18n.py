@@ -93,6 +93,7 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "floor_z_gyro_tilt": "floor {limit}′: the z-gyro bias through the {tilt}° tilt (case-axis table, measured vertical rate)",
         "floor_terms": "floor {limit}′ from {terms}, which the procedure does not average out",
         "floor_lift": "{setting} lifts it (ready from T = {time} s)",
+        "readiness_impossible": "Not assessed: gyrocompassing is impossible for these sensors (see the validity check), so no alignment time and no azimuth error means anything.",
         "table_case": "turned about the case z axis",
         "table_levelled": "turned about the local vertical (levelled table)",
         "vertical_known": "vertical Earth rate taken as known (x and y gyros)",
@@ -285,6 +286,7 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "floor_z_gyro_tilt": "предел {limit}′: смещение нуля гироскопа z через наклон {tilt}° (поворот вокруг оси z корпуса, вертикальная угловая скорость измеряется)",
         "floor_terms": "предел {limit}′: неусредняемые погрешности — {terms}",
         "floor_lift": "{setting} снимает предел (готовность с T = {time} с)",
+        "readiness_impossible": "Не оценивается: с этими датчиками гирокомпасирование невозможно (см. проверку применимости), поэтому ни время выставки, ни ошибка азимута не имеют смысла.",
         "table_case": "поворот вокруг оси z корпуса",
         "table_levelled": "поворот вокруг местной вертикали (горизонтированный стол)",
         "vertical_known": "вертикальная составляющая угловой скорости Земли известна (гироскопы x и y)",
@@ -477,6 +479,7 @@ _MESSAGES: dict[str, dict[str, str]] = {
         "floor_z_gyro_tilt": "межа {limit}′: зміщення нуля гіроскопа z через нахил {tilt}° (поворот навколо осі z корпусу, вертикальна кутова швидкість вимірюється)",
         "floor_terms": "межа {limit}′: неусереднювані похибки — {terms}",
         "floor_lift": "{setting} знімає межу (готовність з T = {time} с)",
+        "readiness_impossible": "Не оцінюється: з цими датчиками гірокомпасування неможливе (див. перевірку застосовності), тому ні час виставки, ні похибка азимута не мають сенсу.",
         "table_case": "поворот навколо осі z корпусу",
         "table_levelled": "поворот навколо місцевої вертикалі (горизонтований стіл)",
         "vertical_known": "вертикальна складова кутової швидкості Землі відома (гіроскопи x і y)",
@@ -2044,6 +2047,17 @@ class Translator:
         if vertical is not None:
             parts.append(self(f"vertical_{vertical}"))
         return ", ".join(parts)
+
+    def fraction_percent(self, fraction: float) -> str:
+        """A small probability as a percentage a person can read: 0, "< 0.001" below a
+        thousandth of a per cent (smaller figures are the integration's noise, not a
+        statistic), else three significant digits."""
+        percent = 100.0 * fraction
+        if percent == 0.0:
+            return "0"
+        if percent < 1e-3:
+            return "< " + localize("0.001", self.lang)
+        return format_number(percent, lang=self.lang)
 
     def group_names(self, groups: list[str]) -> str:
         """Term groups (``gyro``, ``accel``, …) by their localised names, comma-separated."""

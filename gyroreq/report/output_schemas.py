@@ -731,10 +731,13 @@ def _compare_schema() -> Schema:
                 "rows": _array(_or_null(_object({
                     "total_arcmin": _arcmin("the total", null=True),
                     "margin_arcmin": _arcmin("the margin", null=True),
-                    "met": _boolean(),
+                    "met": _boolean("met on every term"),
+                    "met_partial": _boolean("met only on the terms its datasheets state"),
                     "readiness_s": _number("(s; null: none)", null=True),
                 }), "null: the procedure is unavailable"), "one per procedure"),
             }), "best candidate first"),
+            "procedures": _array(_or_null(_ref("procedure"), "null: unavailable"),
+                                 "one per procedure: its dwells, table and vertical rate"),
         }, description="--procedures: every candidate under each procedure"),
     }
     return _document("compare", "gyroreq compare --format json",
