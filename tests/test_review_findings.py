@@ -79,3 +79,12 @@ def test_a_bound_requirement_combined_by_rss_says_so(tmp_path):
           "-o", str(out)])
     text = out.read_text(encoding="utf-8")
     assert "requirement.combine: rss override the rules of the bound reading" in text
+
+
+def test_settings_that_cannot_apply_are_said_to_have_no_effect(tmp_path, capsys):
+    out = tmp_path / "w.md"
+    main(["report", str(ROOT / "specs" / "balanced.yaml"), "--set", "alignment.table=levelled",
+          "--set", "indexing.repeatability_law=cumulative", "-o", str(out)])
+    err = capsys.readouterr().err
+    assert "alignment.table: levelled has no effect: one position turns nothing" in err
+    assert "sensors.indexing.repeatability_law has no effect: one position has no turn" in err

@@ -508,6 +508,10 @@ def _build(raw: dict[str, Any], ctx: ErrorContext) -> Spec:
                            requirement.statistic if requirement else "sigma",
                            _repeatability_law(raw.get("sensors", {})))
         req_sigma = requirement.sigma if requirement else 1.0
+        indexing = (raw.get("sensors") or {}).get("indexing") or {}
+        if "repeatability_law" in indexing and not op.procedure.indexed:
+            ctx.warnings.append(f"{ctx.file or '<input>'}: sensors.indexing.repeatability_law has "
+                                "no effect: one position has no turn")
         sensors = _sensors(raw.get("sensors", {}), req_sigma, ctx)
     except InputError as err:
         raise ctx.locate(err) if err.file is None else err from None
@@ -612,6 +616,10 @@ def _operating_point(alignment: dict[str, Any], latitude: float, gravity: float,
                 "that distance from North-South and first order degrades (see the validity check)")
     procedure = _procedure(alignment, time, configuration, ctx)
     table = alignment.get("table", "case")
+    if "table" in alignment and not procedure.indexed:
+        ctx.warnings.append(f"{ctx.file or '<input>'}: alignment.table: {table} has no effect: "
+                            "one position turns nothing (it says what the turns of "
+                            "alignment.positions turn about)")
     return OperatingPoint(latitude=latitude, alignment_time=time, max_tilt=tilt,
                           heading=heading,
                           configuration=alignment.get("configuration", "three-axis"),
