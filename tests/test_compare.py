@@ -258,8 +258,9 @@ def test_readiness_without_the_time_law_agrees():
     values = np.zeros(len(TERM_IDS))
     values[TERM_IDS.index("gyro.random_walk")] = 0.002 * DEG_PER_SQRT_H  # ARW only
     law = time_law(spec.op, spec.options, sensitivities(spec.op, spec.options))
-    fast = readiness_time([spec.op], spec.options, values, 3 * ARCMIN, "rss", [law])
-    slow = readiness_time([spec.op], spec.options, values, 3 * ARCMIN, "rss", [None])
+    fast, no_floor = readiness_time([spec.op], spec.options, values, 3 * ARCMIN, "rss", [law])
+    slow, _ = readiness_time([spec.op], spec.options, values, 3 * ARCMIN, "rss", [None])
+    assert no_floor is None
     expected = 600 * (S["gyro.random_walk"] * values[TERM_IDS.index("gyro.random_walk")]) ** 2 \
         / (3 * ARCMIN) ** 2
     assert fast == pytest.approx(expected, rel=1e-9)
@@ -379,3 +380,16 @@ sensors:
     assert min(turntable.values()) > 0
     sensors_only = math.sqrt(report["total"]["rss_arcmin"] ** 2 - sum(v**2 for v in turntable.values()))
     assert candidate["total_arcmin"] > sensors_only * 1.1
+
+
+def test_readiness_floor_names_the_terms_that_do_not_average():
+    """A bias alone never averages: no T meets 3′, and the floor is that term's ΔA."""
+    spec = load_spec(SPEC)
+    values = np.zeros(len(TERM_IDS))
+    i = TERM_IDS.index("gyro.bias_repeatability")
+    values[i] = 1 * math.radians(1) / 3600   # 1 °/h: far above what 3′ allows
+    law = time_law(spec.op, spec.options, sensitivities(spec.op, spec.options))
+    found, floor = readiness_time([spec.op], spec.options, values, 3 * ARCMIN, "rss", [law])
+    assert found is None and floor is not None
+    assert [tid for tid, _ in floor.terms] == ["gyro.bias_repeatability"]
+    assert floor.limit == pytest.approx(S["gyro.bias_repeatability"] * values[i], rel=1e-9)

@@ -42,7 +42,12 @@ from gyroreq.model import ModelOptions, OperatingPoint, sensitivities, sensitivi
 from gyroreq.model.combination import combine_rss, combine_sum, contributions
 from gyroreq.model.validity import Validity
 from gyroreq.number_format import ARCMIN
-from gyroreq.solve.inverse import compute_allocation, scenario_sensitivities, shortest_time
+from gyroreq.solve.inverse import (
+    compute_allocation,
+    floor_terms,
+    scenario_sensitivities,
+    shortest_time,
+)
 from gyroreq.terms import TERM_IDS, TERMS
 
 READINESS_RANGE_S = (1.0, 1.0e7)
@@ -321,8 +326,9 @@ def time_law(op: OperatingPoint, options: ModelOptions, s0: np.ndarray) -> TimeL
 
 def readiness_time(ops: Sequence[OperatingPoint], options: ModelOptions, values_si: np.ndarray,
                    target: float, combine: str,
-                   laws: Sequence[TimeLaw | None]) -> float | None:
-    """The shortest alignment time T at which the total meets ``target`` at every ``op``.
+                   laws: Sequence[TimeLaw | None]) -> tuple[float | None, Floor | None]:
+    """The shortest alignment time T at which the total meets ``target`` at every ``op``, and
+    when none does its floor (:class:`Floor`).
 
     ``None`` if no T up to 10⁷ s does (the time-independent terms alone exceed the
     target). The search of :func:`~gyroreq.solve.inverse.shortest_time` on the largest total
@@ -344,9 +350,25 @@ def readiness_time(ops: Sequence[OperatingPoint], options: ModelOptions, values_
     exact = all(law is not None for law in laws)
     turning = max(op.procedure.turns * op.procedure.index_time for op in ops)
     low = max(READINESS_RANGE_S[0], turning + 1e-3)  # the turns leave no dwell before
-    found, _, _ = shortest_time(total, target, low, READINESS_RANGE_S[1],
-                                rtol=1e-12 if exact else 1e-6)
-    return found
+    found, least, at = shortest_time(total, target, low, READINESS_RANGE_S[1],
+                                     rtol=1e-12 if exact else 1e-6)
+    if found is not None:
+        return found, None
+    times = np.array([at])
+    parts = [np.asarray(contributions((law.at(times[:, None]) if law is not None else
+                                       sensitivities_over_time(op, options, times))[0], values_si),
+                        dtype=float) for op, law in zip(ops, laws, strict=True)]
+    binding = max(parts, key=lambda p: float(totals(p)))
+    return None, Floor(least, floor_terms(binding, combine))
+
+
+@dataclass(frozen=True)
+class Floor:
+    """Why no alignment time meets the requirement: the least total (rad) and the terms that
+    make it, largest first (:func:`gyroreq.solve.inverse.floor_terms`)."""
+
+    limit: float
+    terms: tuple[tuple[str, float], ...]
 
 
 # --------------------------------------------------------------------------- results
@@ -394,6 +416,8 @@ class CandidateResult:
     combine: str
     readiness_time: float | None
     validity: Validity | None = None
+    readiness_floor: Floor | None = None
+    """When no alignment time meets the requirement: what makes the floor."""
     validity_reason: str | None = None
     probability_of_meeting: float | None = None
     """P(|ΔA| ≤ requirement) for one unit from the assessed terms' declared distributions
@@ -632,13 +656,14 @@ def _assess(candidate: Candidate, sens: list[np.ndarray], tolerances: Tolerances
         {t.id: float(sigma_errors[i]) / requirement.sigma for i, t in enumerate(TERMS) if given[i]},
         {tid: v.level for t in TERMS if (v := candidate.value(tid := t.id)) is not None},
         requirement.azimuth)
-    ready = None if checked.impossible else readiness_time(
+    ready, floor = (None, None) if checked.impossible else readiness_time(
         [s.op for s in scenario_list], spec.options, values, requirement.azimuth,
         requirement.combine, laws)
     given_values = {tid: v for t in TERMS if (v := candidate.value(tid := t.id)) is not None}
     return CandidateResult(candidate=candidate, terms=terms, totals=totals, rss=rss,
                            sum=total_sum, binding=binding, target=requirement.azimuth,
                            combine=requirement.combine, readiness_time=ready, validity=checked,
+                           readiness_floor=floor,
                            probability_of_meeting=None if meeting is None else meeting.probability,
                            probability_method=None if meeting is None else meeting.method,
                            validity_reason=validity_reason(checked, scenario_list[binding].op,

@@ -122,6 +122,7 @@ def _candidate(c: CandidateResult, rank: int, result: CompareResult) -> dict[str
         "dominant_term": c.dominant_term,
         "readiness_time_s": c.readiness_time,
         "readiness_feasible": c.readiness_time is not None,
+        "readiness_floor": _floor(c),
         "missing_terms": c.missing_terms,
         "exceeding": [{"id": tid, "factor": factor} for tid, factor in c.exceeding],
         "assessed": "complete" if not c.missing_terms else "partial",
@@ -307,6 +308,15 @@ def _in(term_id: str, value_si: float | None, unit: str) -> float | None:
     return None if value_si is None or not math.isfinite(value_si) else in_unit(value_si, term_id, unit)
 
 
+def _floor(c: CandidateResult) -> dict[str, Any] | None:
+    """``readiness_floor``: when no alignment time meets the requirement, the least total and
+    the terms that make it (:class:`~gyroreq.analyses.compare.Floor`)."""
+    if c.readiness_floor is None:
+        return None
+    return {"limit_arcmin": c.readiness_floor.limit / ARCMIN,
+            "floor": [{"id": tid, "arcmin": v / ARCMIN} for tid, v in c.readiness_floor.terms]}
+
+
 def procedure_comparison_document(comparison: ProcedureComparison) -> dict[str, Any]:
     """The ``procedures`` section of a compare document under ``--procedures``.
 
@@ -323,7 +333,7 @@ def procedure_comparison_document(comparison: ProcedureComparison) -> dict[str, 
                 "total_arcmin": azimuth_arcmin(c.total) if not c.impossible else None,
                 "margin_arcmin": c.margin / ARCMIN if not c.impossible else None,
                 "met": c.fully_met, "met_partial": c.met and not c.fully_met,
-                "readiness_s": c.readiness_time})
+                "readiness_s": c.readiness_time, "readiness_floor": _floor(c)})
         ranking.append({"name": name, "best": comparison.procedures[best].name, "rows": rows})
     return {"names": [p.name for p in comparison.procedures],
             "unavailable": list(comparison.reasons), "ranking": ranking,

@@ -651,6 +651,10 @@ def _candidate() -> Schema:
         "readiness_time_s": _number("the shortest alignment time meeting the requirement (s; "
                                     "null: none)", null=True),
         "readiness_feasible": _boolean(),
+        "readiness_floor": _or_null(_object({
+            "limit_arcmin": _arcmin("the least total of any alignment time"),
+            "floor": _ref("floor"),
+        }), "null: some alignment time meets the requirement (or the candidate is impossible)"),
         "missing_terms": _array(_ref("term_id"), "terms the datasheets do not state"),
         "exceeding": _array(_object({"id": _ref("term_id"),
                                      "factor": _number("value / tolerance (> 1)")}),
@@ -734,6 +738,10 @@ def _compare_schema() -> Schema:
                     "met": _boolean("met on every term"),
                     "met_partial": _boolean("met only on the terms its datasheets state"),
                     "readiness_s": _number("(s; null: none)", null=True),
+                    "readiness_floor": _or_null(_object({
+                        "limit_arcmin": _arcmin("the least total of any alignment time"),
+                        "floor": _ref("floor"),
+                    }), "null: some alignment time meets the requirement"),
                 }), "null: the procedure is unavailable"), "one per procedure"),
             }), "best candidate first"),
             "procedures": _array(_or_null(_ref("procedure"), "null: unavailable"),
