@@ -22,6 +22,10 @@ SLOW_MODULES: dict[str, str] = {
     "test_dask": "a dask LocalCluster against local runs",
     "test_docs_site": "builds the documentation site with mkdocs",
     "test_locale": "renders every mode in every language and format",
+    "test_simulate_positions": "the turntable simulator term by term, 2000 runs each",
+    "test_simulate_per_term": "each term simulated alone against the one-pass per-term runs",
+    "test_simulate_estimators": "the estimators simulated term by term",
+    "test_compare_report": "every candidate rendered in every format and language",
 }
 """The slow tier (marked ``slow``): what a contributor skips while working,
 ``pytest -m "not slow"``; the README's test command (and CI) runs everything."""

@@ -286,6 +286,7 @@ def quantization_sigma(op: OperatingPoint, lin: strict.Linearization, term: str,
     return pulse * math.sqrt(np.mean(variances))
 
 
+@pytest.mark.slow  # 2000 simulated runs per case
 @pytest.mark.parametrize("name", ["2", "4"])
 @pytest.mark.parametrize("term", SIM_TERMS)
 def test_simulated_sigma_matches_the_analytic_sigma(name, term):

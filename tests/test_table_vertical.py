@@ -272,6 +272,7 @@ LEVELS = ErrorLevels(np.array([VALUES[t] for t in TERM_IDS]))
 RUNS = 2000
 
 
+@pytest.mark.slow  # 2000 simulated runs per case
 @pytest.mark.parametrize(("table", "vertical"), COMBINATIONS)
 @pytest.mark.parametrize("term", SIM_TERMS)
 def test_simulated_sigma_matches_the_analytic_sigma(table, vertical, term):
