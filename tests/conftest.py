@@ -4,6 +4,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from gyroreq.model import strict
+from gyroreq.model.operating_point import OperatingPoint
 from gyroreq.terms import TERM_IDS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -29,6 +31,19 @@ SLOW_MODULES: dict[str, str] = {
 }
 """The slow tier (marked ``slow``): what a contributor skips while working,
 ``pytest -m "not slow"``; the README's test command (and CI) runs everything."""
+
+
+def tilt_cases(op: OperatingPoint) -> list[strict.Case]:
+    """The four tilt sign cases the simulated runs meet (pitch, roll = ±θ), at the given heading."""
+    assert op.heading is not None
+    return [strict.Case(op.heading, p * op.max_tilt, r * op.max_tilt) for p in (1, -1) for r in (1, -1)]
+
+
+def rms_relative_error(values: np.ndarray) -> float:
+    """Relative standard error of the RMS of n values: √((m₄/m₂² − 1)/(4n)) (the delta
+    method with the sample kurtosis; 1/√(2n) for normal values)."""
+    m2, m4 = np.mean(values**2), np.mean(values**4)
+    return math.sqrt((m4 / m2**2 - 1) / (4 * values.size))
 
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:

@@ -34,7 +34,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import EVERY_TERM_1SIGMA, ROOT
+from conftest import EVERY_TERM_1SIGMA, ROOT, rms_relative_error, tilt_cases
 from test_table_vertical import ARCMIN, DEG, DEG_H, LAT, G, V, W
 
 from gyroreq import api
@@ -142,11 +142,6 @@ def test_linearisation_matches_the_physical_estimator(procedure):
 
 def sensitivity(op: OperatingPoint, term: str) -> float:
     return float(strict.sensitivities(op, RSS)[TERM_IDS.index(term)])
-
-
-def tilt_cases(op: OperatingPoint) -> list[strict.Case]:
-    assert op.heading is not None
-    return [strict.Case(op.heading, p * op.max_tilt, r * op.max_tilt) for p in (1, -1) for r in (1, -1)]
 
 
 def worst(op: OperatingPoint, form) -> float:
@@ -310,9 +305,7 @@ def test_simulated_sigma_matches_the_analytic_sigma(name, term):
         assert np.max(np.abs(errors)) < 1e-12
         return
     rms = math.sqrt(np.mean(errors**2))
-    m2, m4 = np.mean(errors**2), np.mean(errors**4)
-    relative_se = math.sqrt((m4 / m2**2 - 1) / (4 * errors.size))
-    assert rms / expected == pytest.approx(1.0, abs=4 * relative_se)
+    assert rms / expected == pytest.approx(1.0, abs=4 * rms_relative_error(errors))
 
 
 @pytest.mark.parametrize("name", ["2", "4"])

@@ -46,7 +46,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import EVERY_TERM_1SIGMA
+from conftest import EVERY_TERM_1SIGMA, rms_relative_error, tilt_cases
 
 from gyroreq.analyses.simulate import (
     DwellSchedule,
@@ -102,17 +102,6 @@ def operating_point(configuration, name, tilt=TILT, heading=HEADING, table="case
 def dwell(name):
     proc = named_procedure(name, TAU)
     return (T - proc.turns * TAU) / proc.positions
-
-
-def rms_relative_error(values):
-    """Relative standard error of the RMS of n values: √((m₄/m₂² − 1)/(4n)) (1/√(2n) if normal)."""
-    m2, m4 = np.mean(values**2), np.mean(values**4)
-    return math.sqrt((m4 / m2**2 - 1) / (4 * values.size))
-
-
-def tilt_cases(op):
-    """The four tilt sign cases the runs meet (pitch, roll = ±θ), at the given heading."""
-    return [strict.Case(op.heading, p * op.max_tilt, r * op.max_tilt) for p in (1, -1) for r in (1, -1)]
 
 
 def analytic_sigma(op, term, law, value, repeatability="independent"):

@@ -29,7 +29,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import EVERY_TERM_1SIGMA, ROOT
+from conftest import EVERY_TERM_1SIGMA, ROOT, rms_relative_error, tilt_cases
 from test_positions import SPEC
 
 from gyroreq import api
@@ -283,9 +283,7 @@ def test_simulated_sigma_matches_the_analytic_sigma(table, vertical, term):
     op = op_at(table, vertical, "2", tilt=3 * DEG, heading=30 * DEG, time=80.0, index_time=8.0)
     seed = 7000 + 100 * COMBINATIONS.index((table, vertical)) + SIM_TERMS.index(term)
     errors = monte_carlo(op, LEVELS.only(term), RUNS, seed=seed, rate_hz=2.0)
-    tilts = [strict.Case(op.heading or 0.0, p * op.max_tilt, r * op.max_tilt)
-             for p in (1, -1) for r in (1, -1)]
-    lin = strict.linearize(op, tilts, "atan2")
+    lin = strict.linearize(op, tilt_cases(op), "atan2")
     c = strict.coefficients(lin, op, ModelOptions(axes="rss", quantization="sigma"), term)
     expected = VALUES[term] * math.sqrt(np.mean(np.sum(c**2, axis=1)))
     if expected == 0:   # a g-dependent bias on a levelled table: f is the same at every dwell
@@ -293,9 +291,7 @@ def test_simulated_sigma_matches_the_analytic_sigma(table, vertical, term):
         assert np.max(np.abs(errors)) < 1e-9
         return
     rms = math.sqrt(np.mean(errors**2))
-    m2, m4 = np.mean(errors**2), np.mean(errors**4)
-    relative_se = math.sqrt((m4 / m2**2 - 1) / (4 * errors.size))
-    assert rms / expected == pytest.approx(1.0, abs=4 * relative_se)
+    assert rms / expected == pytest.approx(1.0, abs=4 * rms_relative_error(errors))
 
 
 @pytest.mark.parametrize(("table", "vertical"), [("case", "known"), ("levelled", "measured"),

@@ -138,9 +138,8 @@ def level_rate(rate: np.ndarray, force: np.ndarray, gravity: float,
 
     θ̂, γ̂ from :func:`level` (``arcsin-arccos``) or :func:`level_from_direction` (``atan2``).
     """
-    pitch, roll = level_from_direction(force) if algorithm == "atan2" else level(force, gravity)
-    leveling = rot_y(pitch) @ rot_x(roll)
-    return np.einsum("...ij,...j->...i", leveling, np.asarray(rate, dtype=float))
+    return np.einsum("...ij,...j->...i", leveling_matrix(force, gravity, algorithm),
+                     np.asarray(rate, dtype=float))
 
 
 def azimuth_three_axis(rate: np.ndarray, force: np.ndarray, gravity: float,

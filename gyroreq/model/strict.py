@@ -140,9 +140,15 @@ class Linearization:
             return turn / n
         m = np.swapaxes(self.leveling, -1, -2)[:, :2, :2]
         out = np.zeros((self.cases, 3, 3))
-        out[:, :2, :2] = m @ turn_matrix(self.procedure.angles[p])[:2, :2] @ np.linalg.inv(m)
+        out[:, :2, :2] = m @ turn_matrix(self.procedure.angles[p])[:2, :2] @ self._horizontal_inverse
         out[:, 2, 2] = 1.0
         return out / n
+
+    @cached_property
+    def _horizontal_inverse(self) -> np.ndarray:
+        """N = (M_xy)⁻¹ per case, M = Lᵀ (formed once, not once per dwell and term)."""
+        assert self.leveling is not None
+        return np.linalg.inv(np.swapaxes(self.leveling, -1, -2)[:, :2, :2])
 
     def accel_demodulation(self, p: int) -> np.ndarray:
         """D_p of the accelerometers: the case's, or 1/P on a levelled table (every dwell
