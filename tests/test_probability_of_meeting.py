@@ -193,14 +193,16 @@ def test_the_total_keeps_the_sigma_reading_of_every_term():
     assert len(total.uniform) > 6 and budget.meeting.method == "convolution"
 
 
+@pytest.mark.parametrize("law", ["independent", "cumulative"])
 @pytest.mark.parametrize("positions", ["1", "2", "4"])
-def test_draw_coefficients_combine_to_the_component_coefficients(positions):
+def test_draw_coefficients_combine_to_the_component_coefficients(positions, law):
     """√Σ_r c_kr² over the time-law factors (one per dwell, turn or stop) is c_k, the model's
-    per-component coefficient (signed when r = 1), for every term: the draws carry the
-    variance the σ reading counts."""
+    per-component coefficient (signed when r = 1), for every term and either turn
+    repeatability law: the draws carry the variance the σ reading counts (the draws once
+    ignored the law: under ``cumulative`` the turn steps' √Σd² was 7060.6 against c = 9027.8)."""
     op = OperatingPoint(latitude=math.radians(50), alignment_time=300.0, max_tilt=math.radians(3),
                         heading=math.radians(30), procedure=named_procedure(positions, 10.0))
-    options = ModelOptions(axes="rss", quantization="sigma")
+    options = ModelOptions(axes="rss", quantization="sigma", repeatability_law=law)
     _, lin = strict.evaluation(op, options)
     for tid in TERM_IDS:
         draws = strict.draw_coefficients(lin, op, options, tid)

@@ -776,8 +776,7 @@ def _factors(lin: Linearization, op: OperatingPoint, options: ModelOptions,
     of one term; in P_kr what the turns cancel is exactly 0 (not 1e-16 of rounding)."""
     term = TERM_BY_ID[term_id]
     function = TERM_FUNCTIONS[term_id]
-    factors = time_factors(op.procedure, op.alignment_time, term.time, options.in_run,
-                           options.in_run_weight, options.repeatability_law)        # (P, r)
+    factors = term_time_factors(op, options, term.time)                               # (P, r)
     total: np.ndarray | None = None
     scale: np.ndarray | None = None
     dwells = []
@@ -838,8 +837,7 @@ def coefficients(lin: Linearization, op: OperatingPoint, options: ModelOptions,
     then combined over the r factors as :func:`perturbation` does (signed for r = 1).
     """
     term = TERM_BY_ID[term_id]
-    factors = time_factors(op.procedure, op.alignment_time, term.time, options.in_run,
-                           options.in_run_weight, options.repeatability_law)        # (P, r)
+    factors = term_time_factors(op, options, term.time)                               # (P, r)
     return _weighted(dwell_coefficients(lin, op, options, term_id), factors[None],
                      op.procedure.indexed, term_id, options)[0]
 
@@ -855,10 +853,17 @@ def draw_coefficients(lin: Linearization, op: OperatingPoint, options: ModelOpti
     azimuth error is Σ_kr c_kr·x_kr (docs/model.md, "Readings": the distribution of the total).
     """
     term = TERM_BY_ID[term_id]
-    factors = time_factors(op.procedure, op.alignment_time, term.time, options.in_run,
-                           options.in_run_weight)                                   # (P, r)
+    factors = term_time_factors(op, options, term.time)                               # (P, r)
     return _factor_coefficients(dwell_coefficients(lin, op, options, term_id), factors[None],
                                 op.procedure.indexed)[0]
+
+
+def term_time_factors(op: OperatingPoint, options: ModelOptions, law: str) -> np.ndarray:
+    """L (P × r) of time law ``law`` at ``op`` under ``options`` (its in-run law and weight and
+    its turn repeatability law): :func:`~gyroreq.model.dwells.time_factors`, the one call every
+    path of this module makes."""
+    return time_factors(op.procedure, op.alignment_time, law, options.in_run,
+                        options.in_run_weight, options.repeatability_law)
 
 
 def time_factors_over_time(procedure: Procedure, times: np.ndarray, law: str,
