@@ -210,8 +210,13 @@ def _smoothed_cdf(c: np.ndarray, sigma: float, h: float) -> np.ndarray:
 _ERFC = np.frompyfunc(math.erfc, 1, 1)
 
 
+def erfc(x: np.ndarray) -> np.ndarray:
+    """The complementary error function elementwise (``math.erfc``; numpy has none)."""
+    return np.asarray(_ERFC(np.asarray(x, dtype=float)), dtype=float)
+
+
 def _psi(u: np.ndarray) -> np.ndarray:
     """Ψ(u) = u·Φ(u) + φ(u), the antiderivative of the normal CDF (Ψ(u) → 0 as u → −∞)."""
     u = np.asarray(u, dtype=float)
-    cdf = 0.5 * _ERFC(-u / math.sqrt(2.0)).astype(float)
+    cdf = 0.5 * erfc(-u / math.sqrt(2.0))
     return u * cdf + np.exp(-0.5 * u * u) / math.sqrt(2 * math.pi)

@@ -17,7 +17,7 @@ Four outcomes (docs/model.md, "Validity"):
   for instance). The estimated horizontal rate may then point anywhere.
 * ``gyrocompassing_impossible``: more than :data:`IMPOSSIBLE_FRACTION_LIMIT` (1 %) of the
   population of units have a horizontal-rate error that leaves their azimuth undetermined
-  (:func:`undetermined`): no azimuth error figure describes such a population.
+  (:func:`horizontal_rate_error` ≥ W): no azimuth error figure describes such a population.
 * ``first_order_invalid``: the exact and the first-order error differ by more than
   :data:`RELATIVE_LIMIT` (10 %) for a term or for the total (``rss``: population RMS;
   ``sum``: the worst-sign total, which must also stay within :data:`TOTAL_LIMIT`, 5°).
@@ -40,6 +40,7 @@ import numpy as np
 from gyroreq.model import alignment, strict
 from gyroreq.model.dwells import demodulation
 from gyroreq.model.operating_point import ModelOptions, OperatingPoint, estimator
+from gyroreq.model.total_distribution import erfc
 from gyroreq.terms import TERM_BY_ID, TERM_IDS
 
 Status = Literal["valid", "first_order_invalid", "gyrocompassing_impossible", "impossible"]
@@ -125,7 +126,7 @@ class Population:
     bound ±a: uniform; a pulse value: the count's error, triangular over ±1 pulse).
 
     ``impossible_fraction``: the share of units whose horizontal-rate error leaves the azimuth
-    undetermined (:func:`undetermined`), at ``fraction_case``, the case where it is largest,
+    undetermined (:func:`horizontal_rate_error` ≥ W), at ``fraction_case``, the case where it is largest,
     with ``fraction_error`` the error of its integration over the shifts
     (:func:`impossible_fraction`).
     ``rms_first_order`` (rad): the first-order RMS azimuth error of all terms together at
@@ -390,17 +391,6 @@ def horizontal_rate_error(op: OperatingPoint, algorithm: str, case: strict.Case,
     return size
 
 
-def undetermined(op: OperatingPoint, algorithm: str, case: strict.Case, rate: np.ndarray,
-                 force: np.ndarray, rate_e: np.ndarray, force_e: np.ndarray) -> np.ndarray:
-    """Whether the azimuth is undetermined (vectorised): |δω_h| ≥ W or the estimator's
-    argument outside its domain (:func:`horizontal_rate_error`). atan2 (and one gyro turned to
-    three or more directions) always returns an angle, but once |δω_h| ≥ W the estimated
-    horizontal rate may point in any direction: that angle bounds nothing. docs/model.md,
-    "Validity"."""
-    error = horizontal_rate_error(op, algorithm, case, rate, force, rate_e, force_e)
-    return np.asarray(error >= op.horizontal_earth_rate)
-
-
 def horizontal_reading(op: OperatingPoint, algorithm: str, rate: np.ndarray,
                        force: np.ndarray) -> np.ndarray:
     """The estimator's reading of the horizontal Earth rate (rad/s, vectorised; last axis d).
@@ -493,7 +483,7 @@ def population(op: OperatingPoint, algorithm: str, options: ModelOptions,
                        vectors)                                                         # (c, n, d)
     axes = [_domain_axis(op, algorithm, case, reading0[i]) for i, case in enumerate(case_list)]
     covariance = np.einsum("cnd,n,cne->cde", spread, variance, spread)
-    matched = _zero_mean_fraction(op.horizontal_earth_rate, covariance, reading0, axes, SEARCH_NODES)
+    matched = _fraction(op.horizontal_earth_rate, covariance, None, reading0, axes, SEARCH_NODES)
     k = int(np.argmax(matched))
     fraction, fraction_error = impossible_fraction(op, algorithm, case_list[k], lin.rate[k],
                                                    lin.force[k], vectors[k], kinds)
@@ -663,8 +653,8 @@ def impossible_fraction(op: OperatingPoint, algorithm: str, case: strict.Case, r
     if not shifted.any():
         gain = _rate_gain(op, algorithm, force[None])[0]                                   # (d, 3)
         covariance = gain @ rate_cov @ gain.T + extra
-        return float(_zero_mean_fraction(w_h, covariance[None], reading0[None], [axis],
-                                         ANGLE_NODES)[0]), 0.0
+        return float(_fraction(w_h, covariance[None], None, reading0[None], [axis],
+                               ANGLE_NODES)[0]), 0.0
     chosen = [k for k, s in zip(kinds, shifted, strict=True) if s]
     units = _unit_points(tuple(chosen))                                            # (R·S, m)
     delta = units @ vectors[shifted]                                                       # (s, 6)
@@ -702,12 +692,6 @@ def _unit_points(kinds: tuple[Distribution, ...]) -> np.ndarray:
     points = np.mod(base[None] + turns, 1.0).reshape(-1, len(kinds))
     points = np.clip(points, 1e-12, 1.0 - 1e-12)  # a normal's quantile is finite
     return np.stack([_inverse(kind, points[:, j]) for j, kind in enumerate(kinds)], -1)
-
-
-def _zero_mean_fraction(w_h: float, covariance: np.ndarray, reading0: np.ndarray,
-                        axes: Sequence[int | None], nodes: int) -> np.ndarray:
-    """P(undetermined) for a zero-mean normal δ of ``covariance`` (r, d, d) per row."""
-    return _fraction(w_h, covariance, None, reading0, axes, nodes)
 
 
 def _fraction(w_h: float, covariance: np.ndarray, means: np.ndarray | None, reading0: np.ndarray,
@@ -847,23 +831,6 @@ def _low_discrepancy(n: int, dims: int) -> np.ndarray:
 
 
 def _upper_tail(x: np.ndarray) -> np.ndarray:
-    """Q(x) = P(Z > x) = ½·erfc(x/√2) for a standard normal Z, vectorised (:func:`erfc`)."""
+    """Q(x) = P(Z > x) = ½·erfc(x/√2) for a standard normal Z, vectorised
+    (:func:`gyroreq.model.total_distribution.erfc`)."""
     return 0.5 * erfc(np.asarray(x, dtype=float) / math.sqrt(2.0))
-
-
-def erfc(x: np.ndarray) -> np.ndarray:
-    """The complementary error function, vectorised, to a relative 1.2·10⁻⁷ everywhere.
-
-    The Chebyshev fit of W. H. Press et al., *Numerical Recipes* (2nd ed., 1992), §6.2
-    (``erfcc``): erfc(z) ≈ t·exp(−z² + P(t)), t = 1/(1 + z/2), for z ≥ 0; erfc(−z) = 2 − erfc(z).
-    numpy has no erfc and the package does not depend on scipy.
-    """
-    x = np.asarray(x, dtype=float)
-    z = np.abs(x)
-    t = 1.0 / (1.0 + 0.5 * z)
-    poly = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418 + t * (
-        -0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587 + t * (
-            -0.82215223 + t * 0.17087277))))))))
-    with np.errstate(over="ignore", under="ignore"):
-        value = t * np.exp(-z * z + poly)
-    return np.where(x >= 0, value, 2.0 - value)
