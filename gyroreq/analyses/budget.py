@@ -19,15 +19,13 @@ from gyroreq.model.operating_point import READINGS
 from gyroreq.model.total_distribution import input_shape, total_distribution
 from gyroreq.model.validity import IMPOSSIBLE_FRACTION_LIMIT, RELATIVE_LIMIT, TOTAL_LIMIT, Validity
 from gyroreq.number_format import format_number
-from gyroreq.report.i18n import Translator
+from gyroreq.report.budget_document import ENGLISH
 from gyroreq.solve.sensitivities import spec_sensitivities
 from gyroreq.terms import TERMS
 
 if TYPE_CHECKING:
     from gyroreq.inputs.spec import Requirement, SensorSource, Spec
 
-ENGLISH = Translator("en")
-"""The program's sentences in documents are written in English (the reports translate them)."""
 
 @dataclass(frozen=True)
 class TermResult:

@@ -645,29 +645,27 @@ def _assess(candidate: Candidate, sens: list[np.ndarray], tolerances: Tolerances
         azimuth_errors=tuple(float(abs(e[i])) for e in errors),
         tolerance_si=None if tol is None or math.isnan(tol[i]) else float(tol[i]), share=float(shares[i]))
         for i, t in enumerate(TERMS) if t.core or given[i]]
-    checked = validity.check(scenario_list[binding].op, spec.options, values, level=requirement.sigma,
-                             uniform=[v is not None and v.level == "bound"
-                                      for v in (candidate.value(t.id) for t in TERMS)],
-                             combine=requirement.combine)
+    published = {tid: v for t in TERMS if (v := candidate.value(tid := t.id)) is not None}
     binding_op = scenario_list[binding].op
+    checked = validity.check(binding_op, spec.options, values, level=requirement.sigma,
+                             uniform=[(v := published.get(t.id)) is not None and v.level == "bound"
+                                      for t in TERMS],
+                             combine=requirement.combine)
     sigma_errors = contributions(sensitivities(binding_op, reading_options(spec.options, "sigma")), values)
     meeting = None if checked.impossible else probability_of_meeting(
         binding_op, spec.options,
         {t.id: float(sigma_errors[i]) / requirement.sigma for i, t in enumerate(TERMS) if given[i]},
-        {tid: v.level for t in TERMS if (v := candidate.value(tid := t.id)) is not None},
-        requirement.azimuth)
+        {tid: v.level for tid, v in published.items()}, requirement.azimuth)
     ready, floor = (None, None) if checked.impossible else readiness_time(
         [s.op for s in scenario_list], spec.options, values, requirement.azimuth,
         requirement.combine, laws)
-    given_values = {tid: v for t in TERMS if (v := candidate.value(tid := t.id)) is not None}
     return CandidateResult(candidate=candidate, terms=terms, totals=totals, rss=rss,
                            sum=total_sum, binding=binding, target=requirement.azimuth,
                            combine=requirement.combine, readiness_time=ready, validity=checked,
                            readiness_floor=floor,
                            probability_of_meeting=None if meeting is None else meeting.probability,
                            probability_method=None if meeting is None else meeting.method,
-                           validity_reason=validity_reason(checked, scenario_list[binding].op,
-                                                           given_values))
+                           validity_reason=validity_reason(checked, binding_op, published))
 
 
 @dataclass(frozen=True)
