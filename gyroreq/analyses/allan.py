@@ -1697,10 +1697,11 @@ def mask_record(judgement: MaskJudgement, analysis: AllanAnalysis) -> dict[str, 
     return record
 
 
-def page_result(analysis: AllanAnalysis, document: dict[str, Any], mask: AllanMask | None = None,
-                *, lang: str = "en") -> dict[str, Any]:
+def page_result(analysis: AllanAnalysis, document: dict[str, Any],
+                judgement: MaskJudgement | None = None, *, lang: str = "en") -> dict[str, Any]:
     """What the HTML page shows, computed once: the log, each axis's coefficients and points in
-    their display units, the plot (inline SVG), the mask's verdict and notes in ``lang``
+    their display units, the plot (inline SVG), the mask's verdict (``judgement``, from
+    :func:`judge_mask`, as the datasheet has it) and notes in ``lang``
     (:func:`mask_statement`, :func:`mask_notes`) and the datasheet's header. Rendered by
     :func:`gyroreq.report.allan_page.render_allan_page`."""
     from gyroreq.report.i18n import Translator
@@ -1730,9 +1731,9 @@ def page_result(analysis: AllanAnalysis, document: dict[str, Any], mask: AllanMa
                     "edf": float(fit.edf[i]), "alpha": int(fit.alpha[i]), "used": bool(fit.used[i])}
                    for i in range(c.tau.size)]
     mask_part = None
-    if mask is not None:
+    if judgement is not None:
         tr = Translator(lang)
-        judgement = judge_mask(analysis, mask)
+        mask = judgement.mask
         mask_part = {"spec_name": mask.spec_name, "spec_file": str(mask.spec_file),
                      "level": mask.level, "verdict": judgement.verdict,
                      "statement": mask_statement(judgement, analysis, tr),

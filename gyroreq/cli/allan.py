@@ -165,7 +165,7 @@ def run(args: argparse.Namespace) -> int:
     if args.html:
         from gyroreq.report.allan_page import render_allan_page
 
-        page = page_result(analysis, document, mask, lang=args.lang)
+        page = page_result(analysis, document, judgement, lang=args.lang)
         outputs.append(Output(args.html, render_allan_page(page, args.lang).encode("utf-8"),
                               "--html"))
     if args.png:
