@@ -34,7 +34,6 @@ from conftest import ROOT
 from test_allan import ARW, DEG_H, RRW, synthetic_rate
 
 from gyroreq.analyses.allan import (
-    FLICKER,
     ONE_SIGMA,
     AllanCurve,
     AllanFit,
@@ -140,7 +139,7 @@ def test_n_interval_carries_the_model_error_allowance():
     assert not missed, missed
     for fit in fits:
         n, b = fit.coefficients["N"], fit.coefficients["B"]
-        rho = FLICKER * b.value ** 2 * fit.tau_range[0] / n.value ** 2
+        rho = 2 * math.log(2) / math.pi * b.value ** 2 * fit.tau_range[0] / n.value ** 2  # IEEE 952
         assert n.allowance == pytest.approx(rho, rel=1e-12)
         assert b.allowance == 0 and fit.coefficients["K"].allowance == 0
         lo, hi = n.sampling

@@ -229,5 +229,6 @@ def test_the_report_states_the_method(tmp_path, capsys):
     assert req["probability_of_meeting"] == pytest.approx(bound_closed_form()[0], abs=2e-6)
     out = tmp_path / "r.md"
     main(["report", str(path), "-o", str(out)])
-    assert "46.40 % (the distribution of ΔA convolved from the inputs' declared distributions" \
+    percent = f"{100 * bound_closed_form()[0]:.2f}"   # the closed form, as the report rounds it
+    assert f"{percent} % (the distribution of ΔA convolved from the inputs' declared distributions" \
         in out.read_text(encoding="utf-8")

@@ -65,6 +65,7 @@ def test_compare_procedures_names_the_estimator_and_marks_a_partial_meet(tmp_pat
     assert two["turns"] == 1 and two["table"] == "case" and two["vertical_rate"] == "known"
     best = doc["ranking"][0]
     assert best["name"] == "Honeywell HG9900"
+    assert len(best["rows"]) == 2
     assert all(r["met"] is False and r["met_partial"] is True for r in best["rows"])
     out = tmp_path / "c.md"
     main(["compare", str(spec), "--procedures", "1,2", "-o", str(out)])

@@ -258,7 +258,12 @@ def test_readiness_section_gives_the_floor_and_its_lifts():
     assert ready["feasible"] is False and ready["mechanism"] == "z_gyro_tilt"
     lifts = {x["field"]: x["readiness_s"] for x in ready["lifts"]}
     assert set(lifts) == {"alignment.vertical_rate", "alignment.table"}
-    assert all(4180 < t < 4200 for t in lifts.values())
+    # the angle random walk alone: T − τ = (N/(W·3′))², 10 s per turn; the tilt-free remainder
+    # (< 0.01′ at 0.5°) moves it by < 0.03 %, the known vertical rate's stretch by 1/cos⁴θ
+    arw_only = (0.01 * DEG / 60 / (W * 3 * ARCMIN)) ** 2 + 10.0
+    stretch = 1 / math.cos(0.5 * DEG) ** 4
+    assert arw_only * (1 - 3e-4) <= lifts["alignment.table"] <= arw_only * 1.0003
+    assert arw_only * (1 - 3e-4) <= lifts["alignment.vertical_rate"] <= arw_only * stretch * 1.0003
 
 
 # --------------------------------------------------------------------------- simulated against analytic
