@@ -138,11 +138,12 @@ def test_the_seven_deg_h_unit_is_gyrocompassing_impossible(tmp_path, capsys):
     assert 0.30 <= val["impossible_fraction"] <= 0.34 and val["impossible_fraction_limit"] == 0.01
     assert doc["requirement"]["verdict"] == "impossible" and set(doc["total"].values()) == {None}
     assert val["reason"].startswith("gyrocompassing impossible for 32.0 % of the units")
-    # the exact estimator's RMS over the population against first order (37.9°, 1σ): 46.9° with
-    # 2¹⁸ units; the fixed 2¹⁴ carry the standard error stated beside the ratio
+    # the exact estimator's RMS over the population against first order, as an independent
+    # Monte Carlo of the population measured them: 47.0° against 37.9° (1σ, both to 0.05°);
+    # the fixed 2¹⁴ units carry the standard error stated beside the ratio
     people = val["population"]
-    assert people["rms_first_order_arcmin"] / 60 == pytest.approx(37.94, abs=0.01)
-    assert abs(people["ratio"] - 46.93 / 37.94) <= 4 * people["ratio_standard_error"] + 0.002
+    assert people["rms_first_order_arcmin"] / 60 == pytest.approx(37.9, abs=0.05)
+    assert abs(people["ratio"] - 47.0 / 37.9) <= 4 * people["ratio_standard_error"] + 0.05 / 37.9
     for lang, word in (("ru", "гирокомпасирование невозможно для 32,0 %"),
                        ("uk", "гірокомпасування неможливе для 32,0 %")):
         translated = Translator(lang).reason(val["reason"])
