@@ -178,8 +178,9 @@ class Spec:
     reports' group labels follow it."""
     as_written: BudgetInputs | None = field(default=None, repr=False, compare=False)
     """The budget's inputs as the spec's source states them, before ``--set`` what-ifs and
-    ``--sensors`` (None where the source alone is not a valid spec, or for a Spec built
-    otherwise): :meth:`budget_inputs` differs from it where the run changed them."""
+    ``--sensors`` (None where the source alone is not a valid spec, for a spec with ``--set``
+    what-ifs and no ``reference`` section, the one reader, or for a Spec built otherwise):
+    :meth:`budget_inputs` differs from it where the run changed them."""
     datasheets: tuple[SensorSource, ...] = ()
     """The datasheets merged into ``sensors`` (:func:`gyroreq.inputs.datasheet.spec_with_datasheets`);
     with any, a term no value is given for is not covered by the verdict (docs/model.md, "What a
@@ -275,10 +276,12 @@ def spec_from_source(raw: dict[str, Any], lines: dict[str, int], file: str | Non
                 raise InputError(f"{err.field}: {err.message}" if err.field != name
                                  else err.message, field=o.option) from None
         raise
-    try:
-        as_written = spec_from_source(written, {}, file).as_written
-    except InputError:  # the --set made the source a valid spec: no inputs as written
-        as_written = None
+    as_written = None
+    if written.get("reference"):   # its only reader: the comparison with published values
+        try:
+            as_written = spec_from_source(written, {}, file).as_written
+        except InputError:  # the --set made the source a valid spec: no inputs as written
+            as_written = None
     return replace(spec, overrides=tuple(overrides), as_written=as_written)
 
 
