@@ -1730,10 +1730,10 @@ def page_result(analysis: AllanAnalysis, document: dict[str, Any],
                     "low": float(fit.low[i] / plot), "high": float(fit.high[i] / plot),
                     "edf": float(fit.edf[i]), "alpha": int(fit.alpha[i]), "used": bool(fit.used[i])}
                    for i in range(c.tau.size)]
+    mask = None if judgement is None else judgement.mask
     mask_part = None
-    if judgement is not None:
+    if judgement is not None and mask is not None:
         tr = Translator(lang)
-        mask = judgement.mask
         mask_part = {"spec_name": mask.spec_name, "spec_file": str(mask.spec_file),
                      "level": mask.level, "verdict": judgement.verdict,
                      "statement": mask_statement(judgement, analysis, tr),
